@@ -40,7 +40,8 @@ enum Command {
     },
     /// Render the benchmark scenes (default, whitted-1980, soap-bubbles) at a
     /// fixed size and report Msamples/s, then the colour noise of the split
-    /// and terminate dispersion modes.
+    /// and terminate dispersion modes, then photons/s and the time to a given
+    /// error of the caustic in prism-rainbow.
     Bench(BenchArgs),
     /// Read spectral OpenEXR files (Fichet et al. 2021 layout).
     #[command(subcommand)]
@@ -304,11 +305,11 @@ fn with_threads<T: Send>(threads: Option<u32>, f: impl FnOnce() -> T + Send) -> 
     Ok(pool.install(f))
 }
 
-fn progress_bar(total_pixels: u64, quiet: bool) -> ProgressBar {
+fn progress_bar(total_samples: u64, quiet: bool) -> ProgressBar {
     if quiet || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
-    let bar = ProgressBar::new(total_pixels);
+    let bar = ProgressBar::new(total_samples);
     if let Ok(style) =
         ProgressStyle::with_template("{bar:40} {percent:>3}% elapsed {elapsed_precise} ETA {eta}")
     {
@@ -362,10 +363,10 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
         None => None,
     };
     let s = scene.settings.clone();
-    let bar = progress_bar(s.width as u64 * s.height as u64, args.quiet);
+    let bar = progress_bar(s.width as u64 * s.height as u64 * s.spp as u64, args.quiet);
     let start = Instant::now();
     let (film, spectral, stats) = with_threads(args.overrides.threads, || {
-        render_spectral(&scene, bins, &|pixels| bar.inc(pixels))
+        render_spectral(&scene, bins, &|samples| bar.inc(samples))
     })?
     .map_err(Failure::runtime)?;
     let seconds = start.elapsed().as_secs_f64();
@@ -448,7 +449,8 @@ fn run_bench(args: BenchArgs) -> Result<(), Failure> {
         }
     }
     bench_scene(&args, "soap-bubbles as water spheres", glass)?;
-    bench_dispersion(&args)
+    bench_dispersion(&args)?;
+    bench_caustics(&args)
 }
 
 /// Renders `scene` `args.runs` times at the bench settings and prints the
@@ -478,6 +480,116 @@ fn bench_scene(args: &BenchArgs, name: &str, mut scene: Scene) -> Result<(), Fai
     Ok(())
 }
 
+/// A bench scene from its source, at half the bench width and the scene's
+/// own aspect ratio.
+fn half_width_scene(args: &BenchArgs, name: &str, source: &str) -> Result<Scene, Failure> {
+    let mut s = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
+    let (w, h) = (s.settings.width, s.settings.height);
+    s.settings.width = (args.width / 2).max(1);
+    s.settings.height = (args.width / 2 * h / w).max(1);
+    Ok(s)
+}
+
+/// Renders `scene` with the bench's threads: its linear-sRGB image and the
+/// seconds it took.
+fn timed_srgb(args: &BenchArgs, scene: &Scene) -> Result<(Vec<[f32; 3]>, f64), Failure> {
+    let start = Instant::now();
+    let (film, _) =
+        with_threads(args.threads, || render(scene, &|_| {}))?.map_err(Failure::runtime)?;
+    Ok((film.to_linear_srgb(), start.elapsed().as_secs_f64()))
+}
+
+/// The RMS over pixels of the Euclidean linear-sRGB difference of two images.
+fn rms_difference(image: &[[f32; 3]], reference: &[[f32; 3]]) -> f64 {
+    let sum: f64 = image
+        .iter()
+        .zip(reference)
+        .map(|(a, b)| (0..3).map(|c| ((a[c] - b[c]) as f64).powi(2)).sum::<f64>())
+        .sum();
+    (sum / image.len() as f64).sqrt()
+}
+
+/// Photon mapping on prism-rainbow: photons traced per second in the photon
+/// passes alone, then the RMS error of the displayed linear sRGB (clipped
+/// to [0, 1]) over the pixels the caustic lights, of renders of 4, 16 and 64
+/// passes against one of 256 (another seed) at half the bench width, with
+/// the time each took, and the time the error takes to fall to 0.02 (from a
+/// power law through the two measurements around it).
+fn bench_caustics(args: &BenchArgs) -> Result<(), Failure> {
+    use newton::integrator::caustics::{photon_pass, PhotonSource};
+    let (name, source) = scene::CAUSTIC_BENCH_SCENE;
+    let load = |passes: u32, seed: u64| -> Result<Scene, Failure> {
+        let mut s = half_width_scene(args, name, source)?;
+        s.settings.spp = passes;
+        s.settings.seed = seed;
+        Ok(s)
+    };
+    // Photon tracing alone: the scene's photons per pass, 16 passes
+    let scene = load(1, 0)?;
+    let photons = scene.settings.caustics.map_or(0, |c| c.photons) as u64;
+    let sources = PhotonSource::new(&scene);
+    let start = Instant::now();
+    let stored = with_threads(args.threads, || {
+        let mut buffer = Vec::new();
+        let mut stored = 0;
+        for k in 0..16 {
+            buffer = photon_pass(&scene, &sources, k, buffer);
+            stored += buffer.len();
+        }
+        stored
+    })?;
+    let seconds = start.elapsed().as_secs_f64();
+    println!(
+        "bench: {name} photon passes, {} photons in {seconds:.2} s: {:.2} Mphotons/s, {:.1} % stored",
+        16 * photons,
+        16.0 * photons as f64 / seconds / 1e6,
+        100.0 * stored as f64 / (16 * photons) as f64
+    );
+    // Compared as displayed (each channel clipped to [0, 1], as the PNG
+    // is), over the pixels the caustic lights: where the reference differs
+    // from the same view without caustics (the rest is the tree's direct
+    // light and antialiasing, measured elsewhere)
+    let displayed = |img: Vec<[f32; 3]>| -> Vec<[f32; 3]> {
+        img.into_iter()
+            .map(|p| p.map(|c| c.clamp(0.0, 1.0)))
+            .collect()
+    };
+    let reference = displayed(timed_srgb(args, &load(256, 1)?)?.0);
+    let mut dark = load(256, 1)?;
+    dark.settings.caustics = None;
+    let without = displayed(timed_srgb(args, &dark)?.0);
+    let lit: Vec<usize> = (0..reference.len())
+        .filter(|&i| (0..3).any(|c| (reference[i][c] - without[i][c]).abs() > 1e-3))
+        .collect();
+    let pick = |img: &[[f32; 3]]| -> Vec<[f32; 3]> { lit.iter().map(|&i| img[i]).collect() };
+    let reference = pick(&reference);
+    let mut points = Vec::new();
+    for passes in [4, 16, 64] {
+        let s = load(passes, 2)?;
+        let (img, seconds) = timed_srgb(args, &s)?;
+        let error = rms_difference(&pick(&displayed(img)), &reference);
+        println!(
+            "bench: {name}, {}×{}, {passes} passes in {seconds:.2} s: RMS colour error {error:.4} \
+             against 256 passes over the {} pixels the caustic lights",
+            s.settings.width,
+            s.settings.height,
+            lit.len()
+        );
+        points.push((seconds.ln(), error.ln()));
+    }
+    // error = a · time^b between the two measurements around the target
+    // (or the last two, beyond them)
+    let target: f64 = 0.02;
+    let k = if target.ln() >= points[1].1 { 0 } else { 1 };
+    let ((t0, e0), (t1, e1)) = (points[k], points[k + 1]);
+    let b = (e1 - e0) / (t1 - t0);
+    let time = (t0 + (target.ln() - e0) / b).exp();
+    println!(
+        "bench: {name}, time to an RMS colour error of {target}: {time:.2} s (error ∝ time^{b:.2})"
+    );
+    Ok(())
+}
+
 /// Colour noise of `split` against `terminate` on the dispersion scenes: each
 /// mode's RMS linear-sRGB error per pixel against a reference of 16× the
 /// samples (split), and the error terminate would have at split's render time
@@ -485,45 +597,22 @@ fn bench_scene(args: &BenchArgs, name: &str, mut scene: Scene) -> Result<(), Fai
 fn bench_dispersion(args: &BenchArgs) -> Result<(), Failure> {
     use newton::scene::Dispersion;
     for (name, source) in scene::DISPERSION_BENCH_SCENES {
+        // Half the bench width: the reference takes 16× the samples
         let load = |mode: Dispersion, spp: u32| -> Result<Scene, Failure> {
-            let mut s = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
-            // Half the bench width at the scene's own aspect ratio: the
-            // reference takes 16× the samples
-            let (w, h) = (s.settings.width, s.settings.height);
-            s.settings.width = (args.width / 2).max(1);
-            s.settings.height = (args.width / 2 * h / w).max(1);
+            let mut s = half_width_scene(args, name, source)?;
             s.settings.spp = spp;
             s.settings.whitted.dispersion = mode;
             Ok(s)
         };
-        let run = |s: &Scene| -> Result<(Vec<[f32; 3]>, f64), Failure> {
-            let start = Instant::now();
-            let (film, _) =
-                with_threads(args.threads, || render(s, &|_| {}))?.map_err(Failure::runtime)?;
-            Ok((film.to_linear_srgb(), start.elapsed().as_secs_f64()))
-        };
-        let (reference, _) = run(&load(Dispersion::Split, args.spp * 16)?)?;
-        let rms = |img: &[[f32; 3]]| -> f64 {
-            let sum: f64 = img
-                .iter()
-                .zip(&reference)
-                .map(|(a, b)| {
-                    (0..3)
-                        .map(|c| (a[c] - b[c]) as f64)
-                        .map(|d| d * d)
-                        .sum::<f64>()
-                })
-                .sum();
-            (sum / img.len() as f64).sqrt()
-        };
+        let (reference, _) = timed_srgb(args, &load(Dispersion::Split, args.spp * 16)?)?;
         let mut results = Vec::new();
         for (mode_name, mode) in [
             ("split", Dispersion::Split),
             ("terminate", Dispersion::Terminate),
         ] {
             let s = load(mode, args.spp)?;
-            let (img, seconds) = run(&s)?;
-            let error = rms(&img);
+            let (img, seconds) = timed_srgb(args, &s)?;
+            let error = rms_difference(&img, &reference);
             println!(
                 "bench: {name} ({mode_name}), {}×{}, {} spp in {seconds:.2} s: RMS colour error \
                  {error:.4} against {} spp",

@@ -890,3 +890,38 @@ fn coated_base_that_is_not_a_dielectric_or_conductor() {
         &["\"dielectric\" or \"conductor\""],
     );
 }
+
+#[test]
+fn bad_caustic_settings_name_the_key_and_the_valid_range() {
+    let dir = TestDir::new("caustics");
+    for (line, key, parts) in [
+        (
+            "alpha = 1.5",
+            "alpha",
+            &["must be between 0 and 1 (exclusive), got 1.5"][..],
+        ),
+        ("photons = 0", "photons", &["from 1 to 67108864, got 0"][..]),
+        ("radius = -1", "radius", &["must be > 0, got -1"][..]),
+        (
+            "bandwith_nm = 3",
+            "bandwith_nm",
+            &["unknown key `bandwith_nm`", "`bandwidth_nm`"][..],
+        ),
+    ] {
+        dir.write(
+            "scene.toml",
+            &scene_with(&format!("[render.caustics]\nenabled = true\n{line}")),
+        );
+        let column = if key == "bandwith_nm" {
+            1
+        } else {
+            key.len() + 4
+        };
+        scene_error(
+            &dir.render(&[]),
+            &format!("scene.toml:22:{column}"),
+            &format!("render.caustics.{key}"),
+            parts,
+        );
+    }
+}

@@ -170,6 +170,22 @@ impl SpectralTile {
     }
 }
 
+impl SpectralTile {
+    /// Adds `weight · values[b]` to bin b of film pixel (x, y), for radiance
+    /// already binned (per nm): photons added at their own wavelengths.
+    #[inline]
+    pub fn add_binned(&mut self, x: u32, y: u32, values: &[f64], weight: f64) {
+        debug_assert!(self.rect.contains(x, y));
+        debug_assert_eq!(values.len(), self.bins.count());
+        let pixel =
+            (y - self.rect.y0) as usize * self.rect.w as usize + (x - self.rect.x0) as usize;
+        let n = self.bins.count();
+        for (sum, v) in self.sums[pixel * n..(pixel + 1) * n].iter_mut().zip(values) {
+            *sum += weight * v;
+        }
+    }
+}
+
 /// Width × height pixels of binned spectral radiance sums, one f32 plane per
 /// bin (row-major, row 0 at the top). Divide by the pixel's filter-weight sum
 /// (the XYZ film's [`PixelSum::weight`](super::PixelSum)) for the radiance.

@@ -164,6 +164,10 @@ pub struct Crossing {
     pub before: Option<Medium>,
     /// The media on the other side.
     pub after: MediumStack,
+    /// The medium whose index is `n_incident` (`None`: vacuum).
+    pub incident: Option<Medium>,
+    /// The medium whose index is `n_transmitted`.
+    pub transmitted: Option<Medium>,
     /// The index of refraction on the side the ray arrives from.
     pub n_incident: SampledSpectrum,
     /// The index on the other side.
@@ -179,6 +183,8 @@ impl Crossing {
         Crossing {
             before: media.top(),
             after: *media,
+            incident: media.top(),
+            transmitted: media.top(),
             n_incident: n,
             n_transmitted: n,
         }
@@ -211,6 +217,8 @@ pub fn crossing(
         Crossing {
             before,
             after: media.entered(this),
+            incident: before,
+            transmitted: Some(this),
             n_incident: medium_ior(scene, before, wl),
             n_transmitted: n_this,
         }
@@ -224,6 +232,8 @@ pub fn crossing(
         Crossing {
             before,
             after,
+            incident: Some(this),
+            transmitted: after.top(),
             n_incident: n_this,
             n_transmitted: medium_ior(scene, after.top(), wl),
         }

@@ -1,6 +1,8 @@
 //! Integrators: turn a scene into a film. The render loop schedules image tiles
 //! on rayon's thread pool; the ray tree of one sample is in [`whitted`].
 
+pub mod camera_path;
+pub mod caustics;
 pub mod media;
 pub mod render;
 pub mod whitted;

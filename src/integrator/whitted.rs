@@ -31,6 +31,8 @@
 //! then returns the termination radiance: the background in its direction, or
 //! the scene's constant `termination` spectrum.
 
+use super::camera_path::PathNode;
+use super::caustics::{CausticPass, CausticSink, GatherPoint};
 use super::media::{crossing, medium_sigma_a, Crossing, MediumStack};
 use crate::geometry::{offset_origin, Hit, Ray};
 use crate::material::Interface;
@@ -46,20 +48,35 @@ use rand_pcg::Pcg32;
 /// blocked.
 pub const MAX_SHADOW_CROSSINGS: usize = 32;
 
-/// The random numbers and ray count of one pixel's samples.
-pub struct Sampler {
+/// The random numbers and ray count of one pixel's samples, and, with
+/// caustics on, the pass's photon map and where its photons' light goes.
+pub struct Sampler<'a> {
     rng: Pcg32,
     /// Rays traced so far (camera, shadow, reflected and transmitted).
     pub rays: u64,
+    /// The caustic pass the camera tree gathers from, and the sample's sink
+    /// for photons added at their own wavelengths.
+    pub caustics: Option<(&'a CausticPass, &'a mut CausticSink)>,
 }
 
-impl Sampler {
+impl Sampler<'_> {
     /// A sequence seeded with `seed`.
     pub fn new(seed: u64) -> Self {
+        Self::resume(Pcg32::seed_from_u64(seed))
+    }
+
+    /// The sequence `rng`, continued.
+    pub fn resume(rng: Pcg32) -> Self {
         Self {
-            rng: Pcg32::seed_from_u64(seed),
+            rng,
             rays: 0,
+            caustics: None,
         }
+    }
+
+    /// The random sequence, to be resumed later.
+    pub fn into_rng(self) -> Pcg32 {
+        self.rng
     }
 
     /// A uniform number in [0, 1).
@@ -77,7 +94,7 @@ impl Sampler {
 
 /// Where a ray of the tree is and what it carries.
 #[derive(Clone, Copy)]
-pub struct Branch {
+pub struct Branch<'a> {
     /// The ray.
     pub ray: Ray,
     /// Its depth: 0 for camera rays.
@@ -90,9 +107,13 @@ pub struct Branch {
     /// carries only wavelength `i` (its weight is zero at the others) and
     /// refracts with that wavelength's index; it never splits again.
     pub lane: Option<u8>,
+    /// The hit the ray left, and the ones before it, to replay the
+    /// throughput at other wavelengths ([`super::camera_path`]); `None` for
+    /// camera rays.
+    pub path: Option<&'a PathNode<'a>>,
 }
 
-impl Branch {
+impl Branch<'_> {
     /// A camera ray starting in `media` (see [`super::media::media_at`]).
     pub fn camera(ray: Ray, media: MediumStack) -> Self {
         Self {
@@ -101,8 +122,25 @@ impl Branch {
             throughput: SampledSpectrum::ONE,
             media,
             lane: None,
+            path: None,
         }
     }
+}
+
+/// The side a ray arriving from `wo` (unit, towards where it came from) meets
+/// a surface at `hit` on: true if it is the side the geometric normal points
+/// to, then the geometric and shading normals turned towards `wo` (the
+/// shading normal falls back to the geometric one where it faces away).
+#[inline]
+pub fn facing(hit: &Hit, wo: Vec3) -> (bool, Vec3, Vec3) {
+    let entering = hit.n_geom.dot(wo) > 0.0;
+    let flip = if entering { 1.0 } else { -1.0 };
+    let n_geom = hit.n_geom * flip;
+    let mut n = hit.n_shading * flip;
+    if n.dot(wo) <= 0.0 {
+        n = n_geom;
+    }
+    (entering, n_geom, n)
 }
 
 /// The transmitted direction(s) at an interface.
@@ -178,13 +216,7 @@ pub fn radiance(
 
     // Turn the normals to the side the ray arrived from.
     let wo = -ray.dir;
-    let entering = hit.n_geom.dot(wo) > 0.0;
-    let flip = if entering { 1.0 } else { -1.0 };
-    let n_geom = hit.n_geom * flip;
-    let mut n = hit.n_shading * flip;
-    if n.dot(wo) <= 0.0 {
-        n = n_geom;
-    }
+    let (entering, n_geom, n) = facing(&hit, wo);
 
     // The medium this segment crossed, and the interface to the next one (a
     // surface without a medium behind it is a thin sheet).
@@ -236,6 +268,24 @@ pub fn radiance(
             specular += f_s * li;
         }
         l += diffuse * w.kd + specular * w.ks;
+
+        // Caustics: the light that photons brought here through specular
+        // surfaces
+        if let Some((pass, sink)) = sampler.caustics.as_mut() {
+            let g = GatherPoint {
+                hit: &hit,
+                material: mat,
+                wo,
+                n,
+                n_geom,
+                kd: w.kd,
+                ks: w.ks,
+            };
+            match branch.lane {
+                None => pass.gather_into(scene, &g, branch.path, cross.before, hit.t, sink),
+                Some(i) => l += pass.gather_lane(&g, wl, i as usize),
+            }
+        }
     }
 
     // The ambient term, where no light reaches the point.
@@ -257,20 +307,41 @@ pub fn radiance(
         p_object: scene.object_frames[object as usize].inv_point(hit.p),
     };
     let split = mat.split(&at, wl);
+    // The record of this hit for the children (see `camera_path`), kept
+    // only where a caustic gather may replay it: with caustics on, for
+    // branches that carry all their wavelengths
+    let keep_record = sampler.caustics.is_some() && branch.lane.is_none();
+    let node = |reflect: bool, scale: f32| PathNode {
+        parent: branch.path,
+        medium: cross.before,
+        distance: hit.t,
+        material,
+        cos_theta_i: at.cos_theta_i,
+        from_outside: at.from_outside,
+        tir: at.tir,
+        p_object: at.p_object,
+        incident: cross.incident,
+        transmitted: cross.transmitted,
+        reflect,
+        scale,
+    };
     if !split.reflect.is_black() {
         // The reflected branch keeps the wavelengths its parent carries.
         let wr = reflect(wo, n);
+        let record = keep_record.then(|| node(true, w.kr));
         let child = Branch {
             ray: Ray::new(offset_origin(hit.p, n_geom, wr, eps), wr),
             depth: branch.depth + 1,
             throughput: throughput * split.reflect * w.kr,
             media: branch.media,
             lane: branch.lane,
+            path: record.as_ref(),
         };
         l += split.reflect * w.kr * trace_or_terminate(scene, &child, wl, sampler);
     }
     if !split.transmit.is_black() {
         let media = cross.after;
+        let record = keep_record.then(|| node(false, w.kt));
         let mut transmit = |dir: Vec3, weight: SampledSpectrum, lane: Option<u8>| {
             let child = Branch {
                 ray: Ray::new(offset_origin(hit.p, n_geom, dir, eps), dir),
@@ -278,6 +349,7 @@ pub fn radiance(
                 throughput: throughput * weight,
                 media,
                 lane,
+                path: record.as_ref(),
             };
             weight * trace_or_terminate(scene, &child, wl, sampler)
         };
@@ -385,7 +457,11 @@ fn visibility(
             Surface::Object { material, object } => (material, object),
         };
         let mat = &scene.materials[material as usize];
-        if scene.settings.whitted.opaque_shadows || !mat.is_transmissive() {
+        // With caustics on, light through transparent objects is the photons'
+        if scene.settings.whitted.opaque_shadows
+            || scene.settings.caustics.is_some()
+            || !mat.is_transmissive()
+        {
             return SampledSpectrum::ZERO;
         }
         // An interface into (or out of) a medium, or a thin transmitting sheet

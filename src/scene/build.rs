@@ -4,8 +4,8 @@
 use super::error::{BuildError, KeyPath};
 use super::format::*;
 use super::{
-    Background, Dispersion, Light, RenderSettings, Scene, Surface, WhittedSettings,
-    MAX_FILM_PIXELS, MAX_SPP,
+    Background, CausticSettings, Dispersion, Light, RenderSettings, Scene, SceneSphere, Surface,
+    WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
 };
 use crate::geometry::{self, Accel, Camera, Filter, GeometryError, Primitive, Transform};
 use crate::material::{CoatedBase, Material};
@@ -133,10 +133,17 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         object_frames.push(xf);
     }
 
+    let accel = Accel::new(prims);
+    let mut settings = settings;
+    if let Some(c) = settings.caustics.as_mut() {
+        if c.radius == 0.0 {
+            c.radius = auto_caustic_radius(&accel);
+        }
+    }
     Ok(Scene {
         settings,
         camera,
-        accel: Accel::new(prims),
+        accel,
         surfaces,
         object_frames,
         materials,
@@ -144,6 +151,13 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         background,
         warnings,
     })
+}
+
+/// The first pass's gather radius when the scene gives none: 1/500 of the
+/// diameter of the sphere around the bounded objects (planes are unbounded),
+/// e.g. 4 mm for a scene 2 m across.
+fn auto_caustic_radius(accel: &Accel) -> f32 {
+    2.0 * SceneSphere::around(&accel.bounds()).radius / 500.0
 }
 
 fn finite(v: f64, path: &KeyPath) -> Result<f32> {
@@ -264,8 +278,10 @@ fn render_settings(r: &RenderDef, ctx: &Context, path: &KeyPath) -> Result<Rende
         ObserverDef::Cie1964 => Observer::Cie1964,
     };
     let whitted = whitted_settings(&r.whitted, ctx, &path.key("whitted"))?;
+    let caustics = caustic_settings(&r.caustics, &path.key("caustics"))?;
     Ok(RenderSettings {
         whitted,
+        caustics,
         width,
         height,
         spp,
@@ -276,6 +292,34 @@ fn render_settings(r: &RenderDef, ctx: &Context, path: &KeyPath) -> Result<Rende
         filter,
         observer,
     })
+}
+
+/// Most photons one pass may emit: the photon map of a pass holds 44 bytes
+/// per photon stored, so 2^26 of them take about 3 GiB.
+pub const MAX_PHOTONS_PER_PASS: i64 = 1 << 26;
+
+/// The `[render.caustics]` table. The automatic radius needs the scene's
+/// bounds, so it is left at 0 here and set by [`build`] once the objects are.
+fn caustic_settings(c: &CausticsDef, path: &KeyPath) -> Result<Option<CausticSettings>> {
+    let photons = int_in(c.photons, 1, MAX_PHOTONS_PER_PASS, &path.key("photons"))?;
+    let radius = c
+        .radius
+        .map(|r| positive(r, &path.key("radius")))
+        .transpose()?
+        .unwrap_or(0.0);
+    if !(c.alpha > 0.0 && c.alpha < 1.0) {
+        return Err(BuildError::new(
+            &path.key("alpha"),
+            format!("must be between 0 and 1 (exclusive), got {}", c.alpha),
+        ));
+    }
+    let bandwidth_nm = positive(c.bandwidth_nm, &path.key("bandwidth_nm"))?;
+    Ok(c.enabled.then_some(CausticSettings {
+        photons,
+        radius,
+        alpha: c.alpha as f32,
+        bandwidth_nm,
+    }))
 }
 
 fn whitted_settings(w: &WhittedDef, ctx: &Context, path: &KeyPath) -> Result<WhittedSettings> {

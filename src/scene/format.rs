@@ -61,6 +61,39 @@ pub struct RenderDef {
     pub observer: ObserverDef,
     /// `[render.whitted]`: the ray tree's global scales and rules.
     pub whitted: WhittedDef,
+    /// `[render.caustics]`: photon mapping of caustics.
+    pub caustics: CausticsDef,
+}
+
+/// `[render.caustics]`: light that reaches diffuse surfaces through specular
+/// ones, by progressive photon mapping (one photon pass per sample).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CausticsDef {
+    /// Turns the photon passes on.
+    pub enabled: bool,
+    /// Photons emitted per pass.
+    pub photons: i64,
+    /// Gather radius of the first pass, m; absent: 1/500 of the diameter of
+    /// the bounded objects' bounding sphere.
+    pub radius: Option<f64>,
+    /// Knaus & Zwicker's α in (0, 1): how fast the radius shrinks.
+    pub alpha: f64,
+    /// Half-width of the wavelength window of the first pass, nm, for camera
+    /// rays that carry one wavelength after a dispersive refraction.
+    pub bandwidth_nm: f64,
+}
+
+impl Default for CausticsDef {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            photons: 100_000,
+            radius: None,
+            alpha: 2.0 / 3.0,
+            bandwidth_nm: 10.0,
+        }
+    }
 }
 
 /// `[render.whitted]`: global multipliers on the Whitted sum's terms, the
@@ -200,6 +233,7 @@ impl Default for RenderDef {
             filter: FilterDef::default(),
             observer: ObserverDef::Cie1931,
             whitted: WhittedDef::default(),
+            caustics: CausticsDef::default(),
         }
     }
 }

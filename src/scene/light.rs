@@ -15,6 +15,10 @@
 //! by the sampling density, so that the reflected radiance is
 //! f_r · `li` · |cos θi| whatever the light (pbrt-v4 §12.2–12.3).
 
+mod emission;
+
+pub use emission::{Emission, SceneSphere};
+
 use crate::geometry::Frame;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use glam::{Vec2, Vec3};
@@ -175,6 +179,20 @@ impl Light {
                     li: radiance.sample(wl) / pdf,
                 })
             }
+            Light::Ambient { .. } => None,
+        }
+    }
+
+    /// The light's spectrum S(λ) (intensity, irradiance or radiance, see the
+    /// table above); `None` for ambient light, which is not a source of
+    /// photons.
+    pub fn emission_spectrum(&self) -> Option<&Spectrum> {
+        match self {
+            Light::Point { intensity, .. } | Light::Spot { intensity, .. } => Some(intensity),
+            Light::Beam { irradiance, .. } | Light::Directional { irradiance, .. } => {
+                Some(irradiance)
+            }
+            Light::Sphere { radiance, .. } => Some(radiance),
             Light::Ambient { .. } => None,
         }
     }

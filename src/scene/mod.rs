@@ -16,7 +16,7 @@ mod serde_place;
 pub use background::Background;
 pub use build::check_resolution;
 pub use error::{BuildError, KeyPath, Location, Locator, SceneError, Seg};
-pub use light::{Light, LightSample};
+pub use light::{Emission, Light, LightSample, SceneSphere};
 
 use crate::geometry::{Accel, Camera, Filter, Transform};
 use crate::material::Material;
@@ -47,6 +47,12 @@ pub const DISPERSION_BENCH_SCENES: [(&str, &str); 2] = [
         include_str!("../../scenes/dispersive-spheres.toml"),
     ),
 ];
+
+/// The scene `newton bench` measures photon mapping on.
+pub const CAUSTIC_BENCH_SCENE: (&str, &str) = (
+    "prism-rainbow",
+    include_str!("../../scenes/prism-rainbow.toml"),
+);
 
 /// The name errors in [`DEFAULT_SCENE`] are reported under.
 pub const DEFAULT_SCENE_NAME: &str = "<embedded default scene>";
@@ -83,6 +89,25 @@ pub struct RenderSettings {
     pub observer: Observer,
     /// The ray tree's global scales and rules.
     pub whitted: WhittedSettings,
+    /// Photon mapping of caustics; `None` when off.
+    pub caustics: Option<CausticSettings>,
+}
+
+/// The `[render.caustics]` table when caustics are on: progressive photon
+/// mapping (Hachisuka, Ogaki & Jensen 2008) with the radius schedule of Knaus
+/// & Zwicker 2011, one photon pass per sample per pixel.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CausticSettings {
+    /// Photons emitted per pass (≥ 1).
+    pub photons: u32,
+    /// Gather radius of the first pass, m (> 0).
+    pub radius: f32,
+    /// α in (0, 1): pass k gathers with r_k² = r_1² Π_{j<k} (j + α)/(j + 1).
+    pub alpha: f32,
+    /// Half-width of the wavelength window of the first pass, nm (> 0),
+    /// shrinking with the radius; used by camera branches that carry a single
+    /// wavelength after a dispersive refraction.
+    pub bandwidth_nm: f32,
 }
 
 /// The `[render.whitted]` table: global multipliers on the terms of the

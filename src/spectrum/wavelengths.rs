@@ -99,6 +99,19 @@ impl SampledWavelengths {
         }
     }
 
+    /// One wavelength `lambda_nm` in all four lanes, for a photon that
+    /// carries a single wavelength: the 4-wide spectral code then evaluates
+    /// it in every lane. The pdf of 1 per lane is a placeholder; photons carry
+    /// their own wavelength density, and this set must not be given to
+    /// [`SampledWavelengths::to_xyz`].
+    #[inline]
+    pub fn single(lambda_nm: f32) -> Self {
+        Self {
+            lambda: Vec4::splat(lambda_nm),
+            pdf: Vec4::ONE,
+        }
+    }
+
     /// The hero wavelength, nm.
     #[inline]
     pub fn hero_nm(&self) -> f32 {

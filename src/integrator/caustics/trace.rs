@@ -1,0 +1,165 @@
+//! Tracing photons through the specular parts of the scene.
+
+use super::super::media::{crossing, medium_sigma_a, Crossing};
+use super::super::render::mix64;
+use super::super::whitted::facing;
+use super::{Photon, PhotonSource};
+use crate::geometry::{offset_origin, Ray};
+use crate::material::Interface;
+use crate::optics::{reflect, refract};
+use crate::scene::{Scene, Surface};
+use crate::spectrum::SampledWavelengths;
+use glam::Vec2;
+use rand::{Rng, SeedableRng};
+use rand_pcg::Pcg32;
+use rayon::prelude::*;
+
+/// Photons traced with one random sequence, seeded from (scene seed, pass,
+/// chunk): the unit of parallel work, so a pass's photons never depend on
+/// the number of threads.
+pub const PHOTON_CHUNK: u32 = 1024;
+
+/// Distinguishes the photon sequences from the camera's.
+const PHOTON_STREAM: u64 = 0x7068_6f74_6f6e_0000;
+
+/// Traces the photons of pass `k` in parallel and returns those stored, in
+/// an order that depends only on the scene, its seed and `k`; `buffer` is
+/// reused for them.
+pub fn photon_pass(
+    scene: &Scene,
+    source: &PhotonSource,
+    k: u32,
+    mut buffer: Vec<Photon>,
+) -> Vec<Photon> {
+    buffer.clear();
+    let Some(settings) = scene.settings.caustics else {
+        return buffer;
+    };
+    if source.is_empty() {
+        return buffer;
+    }
+    let n = settings.photons;
+    let chunks = n.div_ceil(PHOTON_CHUNK);
+    let scale = 1.0 / n as f32;
+    let stored: Vec<Vec<Photon>> = (0..chunks)
+        .into_par_iter()
+        .map(|c| {
+            let seed =
+                mix64(scene.settings.seed ^ mix64(PHOTON_STREAM ^ ((k as u64) << 32 | c as u64)));
+            let mut rng = Pcg32::seed_from_u64(seed);
+            let mut out = Vec::new();
+            let end = ((c + 1) * PHOTON_CHUNK).min(n);
+            for _ in c * PHOTON_CHUNK..end {
+                trace_photon(scene, source, scale, &mut rng, &mut out);
+            }
+            out
+        })
+        .collect();
+    for v in stored {
+        buffer.extend_from_slice(&v);
+    }
+    buffer
+}
+
+/// Emits one photon with `scale` times its light's share of the power (1/N
+/// for a pass of N photons) and follows it, pushing onto `out` a copy of it
+/// at every diffuse surface it meets after a specular event.
+pub fn trace_photon(
+    scene: &Scene,
+    source: &PhotonSource,
+    scale: f32,
+    rng: &mut Pcg32,
+    out: &mut Vec<Photon>,
+) {
+    let (u_light, u_lambda) = (rng.gen(), rng.gen());
+    let (u_pos, u_dir) = (
+        Vec2::new(rng.gen(), rng.gen()),
+        Vec2::new(rng.gen(), rng.gen()),
+    );
+    let Some(launch) = source.sample(scene, u_light, u_lambda, u_pos, u_dir) else {
+        return;
+    };
+    let s = &scene.settings;
+    let w = &s.whitted;
+    let wl = SampledWavelengths::single(launch.lambda_nm);
+    let origin = match launch.normal {
+        Some(n) => offset_origin(launch.origin, n, launch.dir, s.eps_scale),
+        None => launch.origin,
+    };
+    let mut ray = Ray::new(origin, launch.dir);
+    let mut media = launch.media;
+    let mut power = launch.power * scale;
+    let mut specular = 0;
+    while specular <= s.max_depth {
+        let Some(hit) = scene.accel.intersect(&ray, 0.0, f32::INFINITY) else {
+            return;
+        };
+        let Surface::Object { material, object } = scene.surfaces[hit.prim as usize] else {
+            // Lights absorb what reaches them.
+            return;
+        };
+        let mat = &scene.materials[material as usize];
+        let wo = -ray.dir;
+        let (entering, n_geom, n) = facing(&hit, wo);
+        let interface = mat.has_medium();
+        let cross = if interface {
+            crossing(scene, &media, object, material, entering, &wl)
+        } else {
+            Crossing::sheet(scene, &media, &wl)
+        };
+        // Beer–Lambert absorption on the way, as Russian roulette.
+        let sigma = medium_sigma_a(scene, cross.before, &wl).0.x;
+        if sigma > 0.0 && rng.gen::<f32>() >= (-sigma * hit.t).exp() {
+            return;
+        }
+        if specular > 0 && mat.has_direct() {
+            out.push(Photon {
+                p: hit.p,
+                wi: wo,
+                n: n_geom,
+                lambda_nm: launch.lambda_nm,
+                power,
+            });
+        }
+        // The specular parts: reflect or refract, chosen by their weights.
+        let refracted = if interface {
+            refract(wo, n, cross.eta_it().0.x)
+        } else {
+            Some(ray.dir)
+        };
+        let at = Interface {
+            cos_theta_i: wo.dot(n),
+            n_incident: cross.n_incident,
+            n_transmitted: cross.n_transmitted,
+            from_outside: entering,
+            tir: refracted.is_none(),
+            p_object: scene.object_frames[object as usize].inv_point(hit.p),
+        };
+        let split = mat.split(&at, &wl);
+        let r = split.reflect.0.x * w.kr;
+        let t = if refracted.is_some() {
+            split.transmit.0.x * w.kt
+        } else {
+            0.0
+        };
+        let total = r + t;
+        if total.is_nan() || total <= 0.0 {
+            return;
+        }
+        // Continue with probability min(total, 1), so that power only grows
+        // where the weights sum to more than one
+        let q = total.min(1.0);
+        if rng.gen::<f32>() >= q {
+            return;
+        }
+        power *= total / q;
+        let dir = if rng.gen::<f32>() * total < r {
+            reflect(wo, n)
+        } else {
+            media = cross.after;
+            refracted.unwrap_or(ray.dir)
+        };
+        ray = Ray::new(offset_origin(hit.p, n_geom, dir, s.eps_scale), dir);
+        specular += 1;
+    }
+}
