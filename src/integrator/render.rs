@@ -115,7 +115,7 @@ pub fn render_spectral(
                 .collect();
             let mut buffer = Vec::new();
             for k in 0..s.spp {
-                let pass = CausticPass::new(scene, &source, k, buffer);
+                let pass = CausticPass::new(scene, &c, &source, k, buffer);
                 photon_stats.photons_emitted += c.photons as u64;
                 photon_stats.photons_stored += pass.map.photons().len() as u64;
                 states.par_iter_mut().for_each(|state| {

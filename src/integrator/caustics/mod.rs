@@ -97,14 +97,16 @@ pub struct CausticPass {
 }
 
 impl CausticPass {
-    /// Pass `k` of `scene` (whose caustics must be on): traces its photons
-    /// into `buffer`'s memory and builds the map.
-    pub fn new(scene: &Scene, source: &PhotonSource, k: u32, buffer: Vec<Photon>) -> CausticPass {
-        let settings = scene
-            .settings
-            .caustics
-            .expect("a caustic pass needs [render.caustics]");
-        let radius = pass_radius(&settings, k);
+    /// Pass `k` of `scene` with its caustic `settings`: traces the pass's
+    /// photons into `buffer`'s memory and builds the map.
+    pub fn new(
+        scene: &Scene,
+        settings: &CausticSettings,
+        source: &PhotonSource,
+        k: u32,
+        buffer: Vec<Photon>,
+    ) -> CausticPass {
+        let radius = pass_radius(settings, k);
         let photons = photon_pass(scene, source, k, buffer);
         CausticPass {
             map: PhotonMap::build(photons, radius),
