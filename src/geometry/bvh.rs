@@ -1,12 +1,8 @@
 //! The scene accelerator: a bounding volume hierarchy over the bounded
 //! primitives, plus a short list of unbounded ones (planes) tested linearly.
 //!
-//! Build (pbrt-v4 §7.3.1–7.3.2, `SplitMethod::Middle`/`EqualCounts` family):
-//! recursively split the primitives at the median of their bounds' centroids
-//! along the axis where the centroids spread widest, until at most
-//! [`MAX_LEAF_PRIMS`] remain. The median split keeps the tree balanced, so its
-//! depth is at most `⌈log₂ n⌉`; a surface-area-heuristic build can replace it
-//! later without changing the node layout.
+//! Build ([`build`]): binned surface-area-heuristic splits, large subtrees
+//! in parallel.
 //!
 //! Layout (pbrt-v4 §7.3.4): nodes are flattened depth-first into one `Vec`, so
 //! an interior node's first child follows it directly and the node stores the
@@ -17,19 +13,23 @@
 //! precomputed for the slab tests, and the child on the near side of the split
 //! axis visited first so that the closest hit shrinks `t_max` early.
 
-use glam::Vec3;
+mod build;
+
+use build::{BuildItem, SAH_MAX_DEPTH};
 
 use super::{Aabb, Hit, Primitive, Ray};
 
 /// Largest number of primitives in a leaf.
 const MAX_LEAF_PRIMS: usize = 4;
 
-/// Traversal stack size. A median-split tree over at most `2³²` primitives is
-/// at most 32 levels deep and the stack never holds more entries than that.
-const STACK_SIZE: usize = 64;
+/// Traversal stack size: the stack holds at most one deferred child per
+/// level. SAH trees are not balanced, so the build bounds the depth: below
+/// [`SAH_MAX_DEPTH`] it splits at the median, which ends a subtree within
+/// ⌈log₂ n⌉ ≤ 32 more levels.
+const STACK_SIZE: usize = SAH_MAX_DEPTH + 33;
 
-/// A flattened BVH node.
-#[derive(Debug, Clone, Copy)]
+/// A flattened BVH node (32 bytes).
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Node {
     bounds: Aabb,
     /// Leaf: first slot in `Accel::order`; interior: index of the second child.
@@ -38,14 +38,6 @@ struct Node {
     count: u16,
     /// Split axis of an interior node (0 = x, 1 = y, 2 = z).
     axis: u8,
-}
-
-/// A primitive's bounds and centroid, used during the build only.
-#[derive(Clone, Copy)]
-struct BuildItem {
-    index: u32,
-    bounds: Aabb,
-    centroid: Vec3,
 }
 
 /// Closest-hit and any-hit queries over a list of primitives: a BVH over the
@@ -67,6 +59,11 @@ impl Accel {
     /// list automatically. (Indices are `u32`; 2³² primitives would need
     /// hundreds of gigabytes, far past any scene newton accepts.)
     pub fn new(prims: Vec<Primitive>) -> Accel {
+        Accel::with_sah_levels(prims, SAH_MAX_DEPTH)
+    }
+
+    /// [`Accel::new`] with SAH splits in the top `sah_levels` levels only.
+    fn with_sah_levels(prims: Vec<Primitive>, sah_levels: usize) -> Accel {
         let mut items = Vec::with_capacity(prims.len());
         let mut unbounded = Vec::new();
         for (i, prim) in prims.iter().enumerate() {
@@ -81,11 +78,12 @@ impl Accel {
             }
         }
         let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(&it.bounds));
-        let mut nodes = Vec::with_capacity(2 * items.len() / MAX_LEAF_PRIMS + 1);
-        let mut order = Vec::with_capacity(items.len());
-        if !items.is_empty() {
-            build(&mut items, &mut nodes, &mut order);
-        }
+        let (nodes, order) = if items.is_empty() {
+            (Vec::new(), Vec::new())
+        } else {
+            let tree = build::build(&mut items, sah_levels);
+            (tree.nodes, tree.order)
+        };
         Accel {
             prims,
             nodes,
@@ -202,43 +200,11 @@ impl Accel {
     }
 }
 
-/// Appends the subtree over `items` to `nodes` depth-first (median split).
-fn build(items: &mut [BuildItem], nodes: &mut Vec<Node>, order: &mut Vec<u32>) {
-    let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(&it.bounds));
-    if items.len() <= MAX_LEAF_PRIMS {
-        nodes.push(Node {
-            bounds,
-            offset: order.len() as u32,
-            count: items.len() as u16,
-            axis: 0,
-        });
-        order.extend(items.iter().map(|it| it.index));
-        return;
-    }
-    // Split at the median centroid along the axis of widest centroid spread
-    let centroids = items
-        .iter()
-        .fold(Aabb::EMPTY, |b, it| b.union_point(it.centroid));
-    let axis = centroids.longest_axis();
-    let mid = items.len() / 2;
-    items.select_nth_unstable_by(mid, |a, b| a.centroid[axis].total_cmp(&b.centroid[axis]));
-    let here = nodes.len();
-    nodes.push(Node {
-        bounds,
-        offset: 0,
-        count: 0,
-        axis: axis as u8,
-    });
-    let (left, right) = items.split_at_mut(mid);
-    build(left, nodes, order);
-    nodes[here].offset = nodes.len() as u32;
-    build(right, nodes, order);
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geometry::{Cuboid, Plane, Sphere, Transform, Triangle};
+    use glam::Vec3;
     use rand::{Rng, SeedableRng};
     use rand_pcg::Pcg64;
 
@@ -362,6 +328,107 @@ mod tests {
                 brute_force(&prims, &ray, 0.0, f32::INFINITY)
             );
         }
+    }
+
+    /// The depth of the subtree at `node`.
+    fn depth(nodes: &[Node], node: usize) -> usize {
+        if nodes[node].count > 0 {
+            1
+        } else {
+            1 + depth(nodes, node + 1).max(depth(nodes, nodes[node].offset as usize))
+        }
+    }
+
+    fn tiny_box(p: Vec3) -> Primitive {
+        sized_box(p, 0.01)
+    }
+
+    fn sized_box(p: Vec3, side: f32) -> Primitive {
+        Cuboid::new(p, p + Vec3::splat(side), &Transform::IDENTITY)
+            .unwrap()
+            .into()
+    }
+
+    #[test]
+    fn the_sah_splits_off_a_small_far_cluster_that_the_median_would_not() {
+        // 190 small boxes in [0, 1], 10 in [10, 11] along x: the median of the
+        // centroids lies inside the big cluster, but the cheapest split by
+        // surface area separates the two clusters at the root
+        let mut rng = Pcg64::seed_from_u64(11);
+        let mut prims: Vec<Primitive> = (0..190)
+            .map(|_| tiny_box(Vec3::new(rng.gen_range(0.0..1.0), rng.gen(), rng.gen())))
+            .collect();
+        prims.extend(
+            (0..10).map(|_| tiny_box(Vec3::new(rng.gen_range(10.0..11.0), rng.gen(), rng.gen()))),
+        );
+        let accel = Accel::new(prims);
+        let root = accel.nodes[0];
+        let (a, b) = (
+            accel.nodes[1].bounds,
+            accel.nodes[root.offset as usize].bounds,
+        );
+        let (near, far) = if a.max.x < b.max.x { (a, b) } else { (b, a) };
+        assert!(near.max.x < 1.1 && far.min.x > 9.9, "{near:?} {far:?}");
+    }
+
+    #[test]
+    fn the_parallel_build_makes_the_same_tree_as_one_thread() {
+        // More than PARALLEL_ITEMS triangles: the top of the tree is built
+        // with rayon::join; the nodes and leaf order must equal a build on
+        // one thread (a pool of one) bit for bit
+        let mut rng = Pcg64::seed_from_u64(5);
+        let prims: Vec<Primitive> = (0..3 * build::PARALLEL_ITEMS)
+            .map(|_| {
+                let c = random_vec(&mut rng, -10.0, 10.0);
+                let p = [
+                    c,
+                    c + random_vec(&mut rng, 0.0, 0.1),
+                    c + random_vec(&mut rng, 0.0, 0.1),
+                ];
+                Triangle::new(p, None, &Transform::IDENTITY).unwrap().into()
+            })
+            .collect();
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let many = rayon::ThreadPoolBuilder::new()
+            .num_threads(4)
+            .build()
+            .unwrap();
+        let a = one.install(|| Accel::new(prims.clone()));
+        let b = many.install(|| Accel::new(prims));
+        assert_eq!(a.nodes, b.nodes);
+        assert_eq!(a.order, b.order);
+        // Every primitive is in exactly one leaf
+        let mut seen = a.order.clone();
+        seen.sort_unstable();
+        assert!(seen.iter().enumerate().all(|(i, &k)| i as u32 == k));
+    }
+
+    #[test]
+    fn below_the_sah_levels_the_build_splits_at_the_median() {
+        // With SAH splits in the top 3 levels only, the rest of the tree is
+        // split at the median: at most ⌈log₂ n⌉ further levels, as the
+        // traversal stack's size assumes; and the tree is still right
+        let mut rng = Pcg64::seed_from_u64(9);
+        let prims = random_scene(&mut rng, 2000);
+        let accel = Accel::with_sah_levels(prims.clone(), 3);
+        let d = depth(&accel.nodes, 0);
+        assert!(d <= 3 + 11 + 1, "depth {d}");
+        for _ in 0..500 {
+            let ray = Ray::new(
+                random_vec(&mut rng, -14.0, 14.0),
+                (random_vec(&mut rng, -1.0, 1.0) + Vec3::splat(1e-4)).normalize(),
+            );
+            assert_eq!(
+                accel.intersect(&ray, 1e-4, f32::INFINITY),
+                brute_force(&prims, &ray, 1e-4, f32::INFINITY)
+            );
+        }
+        // With no SAH level at all it is the balanced median tree
+        let median = Accel::with_sah_levels(prims, 0);
+        assert!(depth(&median.nodes, 0) <= 11 + 1);
     }
 
     #[test]
