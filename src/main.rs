@@ -450,7 +450,115 @@ fn run_bench(args: BenchArgs) -> Result<(), Failure> {
     }
     bench_scene(&args, "soap-bubbles as water spheres", glass)?;
     bench_dispersion(&args)?;
-    bench_caustics(&args)
+    bench_caustics(&args)?;
+    bench_mesh_scaling(&args)
+}
+
+/// The scene of the mesh-scaling bench, without its mesh: a grey diffuse
+/// material and a point light; the mesh is added as object 0.
+const MESH_BENCH_SCENE: &str = r#"
+[render]
+spp = 4
+max_depth = 0
+
+[camera]
+type = "perspective"
+position = [0.0, 0.8, 3.0]
+look_at = [0.0, 0.0, 0.0]
+fov_deg = 45.0
+
+[materials.grey]
+type = "diffuse"
+reflectance = 0.7
+
+[[lights]]
+type = "point"
+position = [3.0, 4.0, 4.0]
+spectrum = { type = "named", name = "D65", scale = 0.3 }
+"#;
+
+/// The resident memory of this process, bytes (Linux's /proc/self/statm;
+/// `None` elsewhere).
+fn resident_bytes() -> Option<u64> {
+    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
+    Some(pages * 4096)
+}
+
+/// BVH build time, render time (camera rays and one shadow ray per hit, at
+/// the bench size and 4 spp) and memory of bumpy spheres of 10³ to 10⁶
+/// triangles, then the 10⁵ one on one thread against all.
+fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
+    use newton::geometry::bumpy_sphere::BumpySphere;
+    use newton::geometry::{mesh_triangles, Accel, Transform};
+    use newton::scene::Surface;
+    let scene_with =
+        |triangles: u64, threads: Option<u32>| -> Result<(Scene, f64, Option<u64>), Failure> {
+            let mut scene = scene::parse_scene(MESH_BENCH_SCENE, "mesh bench", Path::new("."))
+                .map_err(Failure::usage)?;
+            scene.settings.width = args.width;
+            scene.settings.height = args.height;
+            let mesh = BumpySphere::new(BumpySphere::rows_for(triangles));
+            let before = resident_bytes();
+            let start = Instant::now();
+            let prims = mesh_triangles(
+                &mesh.positions,
+                &mesh.indices,
+                Some(&mesh.normals),
+                &Transform::IDENTITY,
+            )
+            .map_err(Failure::runtime)?;
+            let n = prims.len();
+            scene.accel = with_threads(threads, || Accel::new(prims))?;
+            let seconds = start.elapsed().as_secs_f64();
+            let memory = resident_bytes()
+                .zip(before)
+                .map(|(a, b)| a.saturating_sub(b));
+            scene.surfaces = vec![
+                Surface::Object {
+                    material: 0,
+                    object: 0,
+                };
+                n
+            ];
+            scene.object_frames = vec![Transform::IDENTITY];
+            Ok((scene, seconds, memory))
+        };
+    let time_render =
+        |scene: &Scene, threads: Option<u32>| -> Result<(f64, RenderStats), Failure> {
+            let start = Instant::now();
+            let (_, stats) =
+                with_threads(threads, || render(scene, &|_| {}))?.map_err(Failure::runtime)?;
+            Ok((start.elapsed().as_secs_f64(), stats))
+        };
+    for triangles in [1_000, 10_000, 100_000, 1_000_000] {
+        let (scene, build, memory) = scene_with(triangles, args.threads)?;
+        let n = scene.surfaces.len();
+        let (seconds, stats) = time_render(&scene, args.threads)?;
+        let per_million = memory.map_or("n/a".to_string(), |m| {
+            format!(
+                "{:.0} MB per 10⁶ triangles",
+                m as f64 / 1e6 / (n as f64 / 1e6)
+            )
+        });
+        println!(
+            "bench: bumpy sphere, {n} triangles: BVH built in {build:.3} s, {}×{}, 4 spp in \
+             {seconds:.3} s ({:.2} Mrays/s), {per_million}",
+            scene.settings.width,
+            scene.settings.height,
+            stats.rays as f64 / seconds / 1e6
+        );
+    }
+    let (scene, ..) = scene_with(100_000, args.threads)?;
+    let (one, _) = time_render(&scene, Some(1))?;
+    let (all, _) = time_render(&scene, args.threads)?;
+    println!(
+        "bench: bumpy sphere, 10⁵ triangles: 1 thread {one:.3} s, {} {all:.3} s: {:.2}× faster",
+        args.threads
+            .map_or("all cores".to_string(), |t| format!("{t} threads")),
+        one / all
+    );
+    Ok(())
 }
 
 /// Renders `scene` `args.runs` times at the bench settings and prints the

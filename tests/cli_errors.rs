@@ -651,6 +651,37 @@ fn missing_obj_file() {
 }
 
 #[test]
+fn missing_and_truncated_ply_files_name_the_file_and_the_row() {
+    let dir = TestDir::new("ply");
+    dir.write(
+        "scene.toml",
+        &object(r#"type = "ply", path = "nope.ply""#, "red"),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:32",
+        "objects[0].shape.path",
+        &["cannot read PLY file", "nope.ply"],
+    );
+    dir.write(
+        "cut.ply",
+        "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n\
+         property float z\nelement face 1\nproperty list uchar int vertex_indices\n\
+         end_header\n0 0 0\n1 0 0\n0 1\n",
+    );
+    dir.write(
+        "scene.toml",
+        &object(r#"type = "ply", path = "cut.ply""#, "red"),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:32",
+        "objects[0].shape.path",
+        &["cut.ply", "element vertex row 3 of 3", "ends early"],
+    );
+}
+
+#[test]
 fn missing_spectrum_file() {
     let dir = TestDir::new("missing-spectrum");
     dir.write(

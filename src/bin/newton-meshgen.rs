@@ -4,6 +4,9 @@
 //! cargo run --release --bin newton-meshgen -- brilliant -o scenes/meshes/round-brilliant.obj
 //! ```
 //!
+//! `bumpy-sphere --triangles N -o FILE.obj` (or `FILE.ply`, binary) writes a
+//! test mesh of at least N triangles (`newton::geometry::bumpy_sphere`).
+//!
 //! `brilliant` writes a round brilliant-cut diamond
 //! (`newton::geometry::brilliant`, which documents the construction); its
 //! options are the GIA proportions, lengths as fractions of the girdle
@@ -20,6 +23,7 @@ use std::process::ExitCode;
 use newton::film::{write_atomically, FilmError};
 
 use newton::geometry::brilliant::{BrilliantMesh, BrilliantProportions};
+use newton::geometry::bumpy_sphere::BumpySphere;
 
 /// Write procedural meshes as Wavefront OBJ files.
 #[derive(Parser, Debug)]
@@ -34,6 +38,19 @@ enum Command {
     /// A round brilliant-cut diamond: 57 facets (58 with a culet) and a
     /// polygonal girdle; defaults are Tolkowsky's angles with a 57 % table.
     Brilliant(BrilliantArgs),
+    /// A bumpy unit sphere of at least the given number of triangles, with
+    /// vertex normals: a test mesh of any size.
+    BumpySphere(BumpySphereArgs),
+}
+
+#[derive(Args, Debug)]
+struct BumpySphereArgs {
+    /// Output file: binary PLY if it ends in `.ply`, else OBJ.
+    #[arg(short, long)]
+    output: PathBuf,
+    /// Least number of triangles (the mesh has 4·rows·(rows − 1)).
+    #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(8..=100_000_000))]
+    triangles: u64,
 }
 
 #[derive(Args, Debug)]
@@ -119,9 +136,47 @@ fn command_line(p: &BrilliantProportions, output: &Path) -> String {
     line
 }
 
+/// Writes `bytes` to `path` atomically; the exit code of a failure.
+fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), ExitCode> {
+    write_atomically(path, |out| {
+        out.write_all(bytes).map_err(|e| FilmError::io(path, e))
+    })
+    .map_err(|e| {
+        eprintln!("error: {e}");
+        ExitCode::from(1)
+    })
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::BumpySphere(args) => {
+            let mesh = BumpySphere::new(BumpySphere::rows_for(args.triangles));
+            let comment = format!(
+                "A bumpy unit sphere (newton::geometry::bumpy_sphere), {} triangles.\n\
+                 Written by: cargo run --release --bin newton-meshgen -- bumpy-sphere \
+                 --triangles {} -o {}",
+                mesh.triangle_count(),
+                args.triangles,
+                args.output.display()
+            );
+            let ply = args.output.extension().is_some_and(|e| e == "ply");
+            let bytes = if ply {
+                mesh.to_ply(&comment)
+            } else {
+                mesh.to_obj(&comment).into_bytes()
+            };
+            if let Err(code) = write_bytes(&args.output, &bytes) {
+                return code;
+            }
+            println!(
+                "wrote {} ({} vertices, {} triangles)",
+                args.output.display(),
+                mesh.positions.len(),
+                mesh.triangle_count()
+            );
+            ExitCode::SUCCESS
+        }
         Command::Brilliant(args) => {
             let p = args.proportions();
             let mesh = match BrilliantMesh::new(&p) {
@@ -132,12 +187,8 @@ fn main() -> ExitCode {
                 }
             };
             let text = mesh.to_obj(&command_line(&p, &args.output));
-            if let Err(e) = write_atomically(&args.output, |out| {
-                out.write_all(text.as_bytes())
-                    .map_err(|e| FilmError::io(&args.output, e))
-            }) {
-                eprintln!("error: {e}");
-                return ExitCode::from(1);
+            if let Err(code) = write_bytes(&args.output, text.as_bytes()) {
+                return code;
             }
             println!(
                 "wrote {} ({} vertices, {} triangles)",

@@ -123,6 +123,28 @@ pub enum GeometryError {
         /// The path as given.
         path: PathBuf,
     },
+    /// A PLY file that could not be opened or read.
+    #[error("cannot read PLY file {}: {message}", path.display())]
+    PlyRead {
+        /// The path as given.
+        path: PathBuf,
+        /// The operating system's message.
+        message: String,
+    },
+    /// A PLY file whose header or body is malformed or truncated.
+    #[error("cannot parse PLY file {}: {message}", path.display())]
+    PlyParse {
+        /// The path as given.
+        path: PathBuf,
+        /// What is wrong, and where (header line, or element row).
+        message: String,
+    },
+    /// A PLY file without faces.
+    #[error("PLY file {} contains no triangles", path.display())]
+    PlyEmpty {
+        /// The path as given.
+        path: PathBuf,
+    },
     /// A camera input (position, look_at, up) with a NaN or infinite entry.
     #[error("camera position, look_at and up must be finite")]
     CameraNonFinite,

@@ -21,6 +21,7 @@
 
 mod bounds;
 pub mod brilliant;
+pub mod bumpy_sphere;
 mod bvh;
 mod camera;
 mod cuboid;
@@ -31,6 +32,7 @@ mod lens;
 mod mesh;
 mod obj;
 mod plane;
+mod ply;
 mod ray;
 mod shape;
 mod sphere;
@@ -48,6 +50,7 @@ pub use lens::Lens;
 pub use mesh::mesh_triangles;
 pub use obj::{load_obj, ObjMesh};
 pub use plane::Plane;
+pub use ply::{load_ply, parse_ply, PlyMesh};
 pub use ray::{offset_origin, Ray, DEFAULT_EPS_SCALE};
 pub use shape::{Hit, Primitive};
 pub use sphere::Sphere;

@@ -780,5 +780,11 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
                 .map_err(|e| BuildError::new(&path.key("path"), e.to_string()))?;
             mesh.triangles(xf).map_err(err)?
         }
+        ShapeDef::Ply { path: file } => {
+            let full = ctx.base_dir.join(file);
+            let mesh = geometry::load_ply(&full)
+                .map_err(|e| BuildError::new(&path.key("path"), e.to_string()))?;
+            mesh.triangles(xf).map_err(err)?
+        }
     })
 }

@@ -831,6 +831,11 @@ pub enum ShapeDef {
         /// Path of the `.obj` file.
         path: String,
     },
+    /// A Stanford PLY file, ASCII or binary (relative to the scene file).
+    Ply {
+        /// Path of the `.ply` file.
+        path: String,
+    },
 }
 
 /// `transform = { ... }`: scale, then rotate, then translate.

@@ -1,0 +1,635 @@
+//! Stanford PLY meshes (Turk 1994, "The PLY polygon file format"; the
+//! format as Paul Bourke documents it), in ASCII and in binary of either byte
+//! order.
+//!
+//! The header declares elements, each with scalar properties
+//! (`property float x`) or lists (`property list uchar int vertex_indices`),
+//! and the body holds every element's rows in header order. newton reads the
+//! `vertex` element's `x`, `y`, `z` and, if all three are present, `nx`, `ny`,
+//! `nz`; the `face` element's `vertex_indices` (or `vertex_index`) list,
+//! fan-triangulating polygons as the OBJ reader does. Other elements and
+//! properties (colours, texture coordinates, edges) are read past and
+//! ignored. Faces are counter-clockwise seen from the front, as in OBJ.
+//!
+//! Every malformed or truncated file is an error naming the file and, for
+//! ASCII, the line, or for binary the element row where it went wrong.
+
+use std::path::Path;
+
+use glam::Vec3;
+
+use super::{mesh_triangles, GeometryError, Primitive, Transform};
+
+/// An indexed triangle mesh read from a PLY file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlyMesh {
+    /// Vertex positions, in the file's units (metres unless the scene scales
+    /// them).
+    pub positions: Vec<Vec3>,
+    /// Three indices per triangle, counter-clockwise.
+    pub indices: Vec<u32>,
+    /// One normal per vertex, if the file has `nx`, `ny` and `nz`.
+    pub normals: Option<Vec<Vec3>>,
+}
+
+impl PlyMesh {
+    /// World-space triangles under `xf` (see [`mesh_triangles`]).
+    pub fn triangles(&self, xf: &Transform) -> Result<Vec<Primitive>, GeometryError> {
+        mesh_triangles(&self.positions, &self.indices, self.normals.as_deref(), xf)
+    }
+}
+
+/// A scalar type of the format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Scalar {
+    I8,
+    U8,
+    I16,
+    U16,
+    I32,
+    U32,
+    F32,
+    F64,
+}
+
+impl Scalar {
+    /// The type named `name` (both the original and the sized names).
+    fn parse(name: &str) -> Option<Scalar> {
+        Some(match name {
+            "char" | "int8" => Scalar::I8,
+            "uchar" | "uint8" => Scalar::U8,
+            "short" | "int16" => Scalar::I16,
+            "ushort" | "uint16" => Scalar::U16,
+            "int" | "int32" => Scalar::I32,
+            "uint" | "uint32" => Scalar::U32,
+            "float" | "float32" => Scalar::F32,
+            "double" | "float64" => Scalar::F64,
+            _ => return None,
+        })
+    }
+
+    fn size(self) -> usize {
+        match self {
+            Scalar::I8 | Scalar::U8 => 1,
+            Scalar::I16 | Scalar::U16 => 2,
+            Scalar::I32 | Scalar::U32 | Scalar::F32 => 4,
+            Scalar::F64 => 8,
+        }
+    }
+}
+
+/// The valid type names, for errors.
+const SCALAR_NAMES: &str =
+    "char, uchar, short, ushort, int, uint, float, double (or int8 … float64)";
+
+#[derive(Clone, Debug)]
+enum Property {
+    Scalar {
+        name: String,
+        ty: Scalar,
+    },
+    List {
+        name: String,
+        count: Scalar,
+        item: Scalar,
+    },
+}
+
+#[derive(Clone, Debug)]
+struct Element {
+    name: String,
+    count: usize,
+    properties: Vec<Property>,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Encoding {
+    Ascii,
+    Little,
+    Big,
+}
+
+/// Reads the PLY file at `path`.
+///
+/// Errors: [`GeometryError::PlyRead`] if it cannot be read,
+/// [`GeometryError::PlyParse`] for a bad header or body (with the line or the
+/// element row), [`GeometryError::PlyEmpty`] without faces.
+pub fn load_ply(path: &Path) -> Result<PlyMesh, GeometryError> {
+    let bytes = std::fs::read(path).map_err(|e| GeometryError::PlyRead {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    parse_ply(&bytes, path)
+}
+
+/// Parses a whole PLY file; `path` is only used in errors.
+pub fn parse_ply(bytes: &[u8], path: &Path) -> Result<PlyMesh, GeometryError> {
+    let err = |message: String| GeometryError::PlyParse {
+        path: path.to_path_buf(),
+        message,
+    };
+    let (encoding, elements, body) = header(bytes).map_err(err)?;
+    let mut reader = Body::new(body, encoding);
+    let mut mesh = PlyMesh {
+        positions: Vec::new(),
+        indices: Vec::new(),
+        normals: None,
+    };
+    for element in &elements {
+        match element.name.as_str() {
+            "vertex" => read_vertices(&mut reader, element, &mut mesh),
+            "face" => read_faces(&mut reader, element, &mut mesh),
+            _ => skip(&mut reader, element),
+        }
+        .map_err(err)?;
+    }
+    if mesh.indices.is_empty() {
+        return Err(GeometryError::PlyEmpty {
+            path: path.to_path_buf(),
+        });
+    }
+    let n = mesh.positions.len();
+    if let Some(k) = mesh.indices.iter().position(|&i| i as usize >= n) {
+        return Err(err(format!(
+            "face vertex index {} (triangle {}) is past the {n} vertices",
+            mesh.indices[k],
+            k / 3
+        )));
+    }
+    Ok(mesh)
+}
+
+/// The header: encoding, elements, and the body's bytes.
+fn header(bytes: &[u8]) -> Result<(Encoding, Vec<Element>, &[u8]), String> {
+    if !bytes.starts_with(b"ply") {
+        return Err("not a PLY file: it does not start with \"ply\"".to_string());
+    }
+    let mut rest = bytes;
+    let mut line_no = 0;
+    let mut next_line = || -> Result<(usize, String), String> {
+        let end = rest
+            .iter()
+            .position(|&b| b == b'\n')
+            .ok_or_else(|| "the header has no end_header line".to_string())?;
+        let line = std::str::from_utf8(&rest[..end])
+            .map_err(|_| format!("line {}: the header is not text", line_no + 1))?
+            .trim_end_matches('\r')
+            .to_string();
+        rest = &rest[end + 1..];
+        line_no += 1;
+        Ok((line_no, line))
+    };
+    let (_, magic) = next_line()?;
+    if magic.trim() != "ply" {
+        return Err("not a PLY file: it does not start with \"ply\"".to_string());
+    }
+    let mut encoding = None;
+    let mut elements: Vec<Element> = Vec::new();
+    loop {
+        let (n, line) = next_line()?;
+        let words: Vec<&str> = line.split_whitespace().collect();
+        match words.as_slice() {
+            ["end_header"] => break,
+            [] | ["comment", ..] | ["obj_info", ..] => {}
+            ["format", f, version] => {
+                if *version != "1.0" {
+                    return Err(format!(
+                        "line {n}: format version {version}, only 1.0 is defined"
+                    ));
+                }
+                encoding = Some(match *f {
+                    "ascii" => Encoding::Ascii,
+                    "binary_little_endian" => Encoding::Little,
+                    "binary_big_endian" => Encoding::Big,
+                    _ => {
+                        return Err(format!(
+                            "line {n}: unknown format {f:?}; valid: ascii, \
+                             binary_little_endian, binary_big_endian"
+                        ))
+                    }
+                });
+            }
+            ["element", name, count] => {
+                let count = count.parse().map_err(|_| {
+                    format!("line {n}: element {name} count {count:?} is not a number")
+                })?;
+                elements.push(Element {
+                    name: name.to_string(),
+                    count,
+                    properties: Vec::new(),
+                });
+            }
+            ["property", "list", count, item, name] => {
+                let ty = |t: &str| {
+                    Scalar::parse(t).ok_or_else(|| {
+                        format!("line {n}: unknown type {t:?}; valid: {SCALAR_NAMES}")
+                    })
+                };
+                let (count, item) = (ty(count)?, ty(item)?);
+                if matches!(count, Scalar::F32 | Scalar::F64) {
+                    return Err(format!("line {n}: a list's count must be an integer type"));
+                }
+                elements
+                    .last_mut()
+                    .ok_or_else(|| format!("line {n}: property before any element"))?
+                    .properties
+                    .push(Property::List {
+                        name: name.to_string(),
+                        count,
+                        item,
+                    });
+            }
+            ["property", ty, name] => {
+                let ty = Scalar::parse(ty).ok_or_else(|| {
+                    format!("line {n}: unknown type {ty:?}; valid: {SCALAR_NAMES}")
+                })?;
+                elements
+                    .last_mut()
+                    .ok_or_else(|| format!("line {n}: property before any element"))?
+                    .properties
+                    .push(Property::Scalar {
+                        name: name.to_string(),
+                        ty,
+                    });
+            }
+            _ => return Err(format!("line {n}: cannot read header line {line:?}")),
+        }
+    }
+    let encoding = encoding.ok_or_else(|| "the header has no format line".to_string())?;
+    Ok((encoding, elements, rest))
+}
+
+/// The body, read value by value.
+struct Body<'a> {
+    bytes: &'a [u8],
+    at: usize,
+    encoding: Encoding,
+    /// ASCII: the line being read (1-based, counted from the body's start)
+    line: usize,
+}
+
+impl<'a> Body<'a> {
+    fn new(bytes: &'a [u8], encoding: Encoding) -> Self {
+        Body {
+            bytes,
+            at: 0,
+            encoding,
+            line: 1,
+        }
+    }
+
+    /// The next value of type `ty`, as f64 (exact for every PLY type).
+    fn value(&mut self, ty: Scalar) -> Result<f64, String> {
+        if self.encoding == Encoding::Ascii {
+            return self.word(ty);
+        }
+        let size = ty.size();
+        let Some(raw) = self.bytes.get(self.at..self.at + size) else {
+            return Err("the file ends early".to_string());
+        };
+        self.at += size;
+        let mut b = [0u8; 8];
+        b[..size].copy_from_slice(raw);
+        if self.encoding == Encoding::Big {
+            b[..size].reverse();
+        }
+        Ok(match ty {
+            Scalar::I8 => b[0] as i8 as f64,
+            Scalar::U8 => b[0] as f64,
+            Scalar::I16 => i16::from_le_bytes([b[0], b[1]]) as f64,
+            Scalar::U16 => u16::from_le_bytes([b[0], b[1]]) as f64,
+            Scalar::I32 => i32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::U32 => u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::F32 => f32::from_le_bytes([b[0], b[1], b[2], b[3]]) as f64,
+            Scalar::F64 => f64::from_le_bytes(b),
+        })
+    }
+
+    /// The next whitespace-separated word of an ASCII body, parsed.
+    fn word(&mut self, ty: Scalar) -> Result<f64, String> {
+        while let Some(&c) = self.bytes.get(self.at) {
+            if c == b'\n' {
+                self.line += 1;
+            }
+            if !c.is_ascii_whitespace() {
+                break;
+            }
+            self.at += 1;
+        }
+        let start = self.at;
+        while self
+            .bytes
+            .get(self.at)
+            .is_some_and(|c| !c.is_ascii_whitespace())
+        {
+            self.at += 1;
+        }
+        if start == self.at {
+            return Err("the file ends early".to_string());
+        }
+        let text = std::str::from_utf8(&self.bytes[start..self.at]).unwrap_or("?");
+        let v: f64 = text
+            .parse()
+            .map_err(|_| format!("{text:?} is not a number"))?;
+        let integer = !matches!(ty, Scalar::F32 | Scalar::F64);
+        if integer && v.fract() != 0.0 {
+            return Err(format!("{text:?} is not an integer"));
+        }
+        Ok(v)
+    }
+
+    /// Where an error is: the ASCII body's line, or nothing for binary
+    /// (the element row says where).
+    fn place(&self) -> String {
+        match self.encoding {
+            Encoding::Ascii => format!(" (body line {})", self.line),
+            _ => String::new(),
+        }
+    }
+}
+
+/// A list's length, checked to be a non-negative integer.
+fn list_len(body: &mut Body, ty: Scalar) -> Result<usize, String> {
+    let n = body.value(ty)?;
+    if n < 0.0 {
+        return Err(format!("negative list length {n}"));
+    }
+    Ok(n as usize)
+}
+
+fn row_error(element: &Element, row: usize, body: &Body, e: String) -> String {
+    format!(
+        "element {} row {} of {}{}: {e}",
+        element.name,
+        row + 1,
+        element.count,
+        body.place()
+    )
+}
+
+fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Result<(), String> {
+    let find = |want: &str| {
+        element
+            .properties
+            .iter()
+            .position(|p| matches!(p, Property::Scalar { name, .. } if name == want))
+    };
+    let (Some(x), Some(y), Some(z)) = (find("x"), find("y"), find("z")) else {
+        return Err("element vertex has no x, y and z properties".to_string());
+    };
+    let normal = match (find("nx"), find("ny"), find("nz")) {
+        (Some(a), Some(b), Some(c)) => Some([a, b, c]),
+        _ => None,
+    };
+    if u32::try_from(element.count).is_err() {
+        return Err(format!(
+            "{} vertices are more than a u32 index can address",
+            element.count
+        ));
+    }
+    mesh.positions.reserve(element.count.min(1 << 26));
+    let mut normals = Vec::new();
+    let mut values = vec![0.0f64; element.properties.len()];
+    for row in 0..element.count {
+        for (k, p) in element.properties.iter().enumerate() {
+            values[k] = match p {
+                Property::Scalar { ty, .. } => body.value(*ty),
+                Property::List { count, item, .. } => {
+                    // A list on a vertex: read past it
+                    list_len(body, *count).and_then(|len| {
+                        (0..len).try_for_each(|_| body.value(*item).map(|_| ()))?;
+                        Ok(0.0)
+                    })
+                }
+            }
+            .map_err(|e| row_error(element, row, body, e))?;
+        }
+        mesh.positions.push(Vec3::new(
+            values[x] as f32,
+            values[y] as f32,
+            values[z] as f32,
+        ));
+        if let Some([a, b, c]) = normal {
+            normals.push(Vec3::new(
+                values[a] as f32,
+                values[b] as f32,
+                values[c] as f32,
+            ));
+        }
+    }
+    if normal.is_some() {
+        mesh.normals = Some(normals);
+    }
+    Ok(())
+}
+
+fn read_faces(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Result<(), String> {
+    let list = element.properties.iter().position(|p| {
+        matches!(p, Property::List { name, .. } if name == "vertex_indices" || name == "vertex_index")
+    });
+    let Some(list) = list else {
+        return Err("element face has no vertex_indices list".to_string());
+    };
+    let mut polygon: Vec<u32> = Vec::new();
+    for row in 0..element.count {
+        for (k, p) in element.properties.iter().enumerate() {
+            let r: Result<(), String> = match p {
+                Property::Scalar { ty, .. } => body.value(*ty).map(|_| ()),
+                Property::List { count, item, .. } => (|| {
+                    let len = list_len(body, *count)?;
+                    polygon.clear();
+                    for _ in 0..len {
+                        let v = body.value(*item)?;
+                        if k == list {
+                            if v < 0.0 || v > u32::MAX as f64 {
+                                return Err(format!("vertex index {v} out of range"));
+                            }
+                            polygon.push(v as u32);
+                        }
+                    }
+                    if k == list && len < 3 {
+                        return Err(format!("a face needs 3 or more vertices, got {len}"));
+                    }
+                    Ok(())
+                })(),
+            };
+            r.map_err(|e| row_error(element, row, body, e))?;
+            if k == list {
+                // Fan triangulation, counter-clockwise kept
+                for i in 1..polygon.len() - 1 {
+                    mesh.indices
+                        .extend([polygon[0], polygon[i], polygon[i + 1]]);
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn skip(body: &mut Body, element: &Element) -> Result<(), String> {
+    for row in 0..element.count {
+        for p in &element.properties {
+            match p {
+                Property::Scalar { ty, .. } => body.value(*ty).map(|_| ()),
+                Property::List { count, item, .. } => list_len(body, *count)
+                    .and_then(|len| (0..len).try_for_each(|_| body.value(*item).map(|_| ()))),
+            }
+            .map_err(|e| row_error(element, row, body, e))?;
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(bytes: &[u8]) -> Result<PlyMesh, String> {
+        parse_ply(bytes, Path::new("t.ply")).map_err(|e| e.to_string())
+    }
+
+    const ASCII_QUAD: &str = "ply
+format ascii 1.0
+comment a unit square and a triangle, with normals
+element vertex 5
+property float x
+property float y
+property float z
+property float nx
+property float ny
+property float nz
+property uchar red
+element face 2
+property list uchar int vertex_indices
+property uchar flags
+end_header
+0 0 0 0 0 1 255
+1 0 0 0 0 1 255
+1 1 0 0 0 1 255
+0 1 0 0 0 1 255
+2 2 2 0 0 1 0
+4 0 1 2 3 7
+3 2 4 1 0
+";
+
+    #[test]
+    fn ascii_polygons_are_fan_triangulated_with_their_normals() {
+        let m = parse(ASCII_QUAD.as_bytes()).unwrap();
+        assert_eq!(m.positions.len(), 5);
+        assert_eq!(m.positions[2], Vec3::new(1.0, 1.0, 0.0));
+        assert_eq!(m.indices, vec![0, 1, 2, 0, 2, 3, 2, 4, 1]);
+        assert_eq!(m.normals.unwrap()[4], Vec3::Z);
+    }
+
+    /// The same mesh as `ASCII_QUAD` in binary, little- or big-endian.
+    fn binary(big: bool) -> Vec<u8> {
+        let mut out = format!(
+            "ply\nformat binary_{}_endian 1.0\nelement vertex 5\nproperty float x\nproperty float y\n\
+             property float z\nproperty double nx\nproperty double ny\nproperty double nz\n\
+             property uchar red\nelement edge 1\nproperty int vertex1\nproperty int vertex2\n\
+             element face 2\nproperty list uchar uint vertex_indices\nproperty uchar flags\nend_header\n",
+            if big { "big" } else { "little" }
+        )
+        .into_bytes();
+        let f32b = |v: f32| {
+            if big {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            }
+        };
+        let f64b = |v: f64| {
+            if big {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            }
+        };
+        let u32b = |v: u32| {
+            if big {
+                v.to_be_bytes()
+            } else {
+                v.to_le_bytes()
+            }
+        };
+        for p in [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [2.0, 2.0, 2.0],
+        ] {
+            for c in p {
+                out.extend(f32b(c));
+            }
+            for c in [0.0, 0.0, 1.0] {
+                out.extend(f64b(c));
+            }
+            out.push(255);
+        }
+        out.extend(u32b(0));
+        out.extend(u32b(1));
+        out.push(4);
+        for i in [0, 1, 2, 3] {
+            out.extend(u32b(i));
+        }
+        out.push(7);
+        out.push(3);
+        for i in [2, 4, 1] {
+            out.extend(u32b(i));
+        }
+        out.push(0);
+        out
+    }
+
+    #[test]
+    fn binary_files_of_both_byte_orders_read_like_ascii() {
+        let ascii = parse(ASCII_QUAD.as_bytes()).unwrap();
+        for big in [false, true] {
+            assert_eq!(parse(&binary(big)).unwrap(), ascii, "big endian: {big}");
+        }
+    }
+
+    #[test]
+    fn truncated_and_malformed_files_are_errors_that_say_where() {
+        let full = binary(false);
+        // Every truncation inside the body is an error, never a panic
+        let body_start = full.windows(11).position(|w| w == b"end_header\n").unwrap() + 11;
+        for cut in body_start..full.len() {
+            let e = parse(&full[..cut]).unwrap_err();
+            assert!(e.contains("t.ply") && e.contains("ends early"), "{e}");
+            assert!(e.contains("row"), "{e}");
+        }
+        let cases: [(&str, &str); 8] = [
+            ("", "does not start with \"ply\""),
+            ("ply\nformat ascii 1.0\n", "no end_header"),
+            ("ply\nelement vertex 1\nend_header\n", "no format line"),
+            ("ply\nformat text 1.0\nend_header\n", "valid: ascii, binary_little_endian"),
+            ("ply\nformat ascii 1.0\nelement vertex 1\nproperty real x\nend_header\n", "unknown type \"real\""),
+            ("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n3 0 1 2\n", "past the 1 vertices"),
+            ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n", "row 3 of 3 (body line 3): \"one\" is not a number"),
+            ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "3 or more vertices"),
+        ];
+        for (text, expected) in cases {
+            let e = parse(text.as_bytes()).unwrap_err();
+            assert!(e.contains(expected), "{text:?}: {e}");
+        }
+        let e = parse(b"ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n").unwrap_err();
+        assert!(e.contains("no triangles") || e.contains("no faces"), "{e}");
+    }
+
+    #[test]
+    fn damaged_files_give_errors_or_meshes_never_panics() {
+        // Every single-byte change of the binary and ASCII files
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_pcg::Pcg32::seed_from_u64(1);
+        for original in [binary(false), binary(true), ASCII_QUAD.as_bytes().to_vec()] {
+            for _ in 0..2000 {
+                let mut b = original.clone();
+                let k = rng.gen_range(0..b.len());
+                b[k] = rng.gen();
+                let _ = parse(&b);
+            }
+        }
+    }
+}
