@@ -24,9 +24,11 @@ pub struct ObjMesh {
     pub positions: Vec<Vec3>,
     /// Three indices into `positions` per triangle, counter-clockwise.
     pub indices: Vec<u32>,
-    /// One normal per position, if the file has `vn` records. Vertices of an
-    /// object without normals, in a file where others have them, get a zero
-    /// normal, which makes their faces shade flat.
+    /// One normal per position, if the file has `vn` records. An object
+    /// (`o`/`g`) whose face vertices do not all give a normal gets zero
+    /// normals for all its vertices, which makes its faces shade flat:
+    /// `tobj` returns such an object's normals without saying which vertices
+    /// they belong to.
     pub normals: Option<Vec<Vec3>>,
 }
 
