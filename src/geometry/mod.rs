@@ -34,6 +34,7 @@ mod obj;
 mod plane;
 mod ply;
 mod ray;
+pub mod sampling;
 mod shape;
 mod sphere;
 mod transform;

@@ -11,7 +11,7 @@
 //! of the ray tree: no allocation per ray.
 
 use crate::geometry::Ray;
-use crate::material::Material;
+use crate::material::{Interface, Material};
 use crate::scene::{Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::Vec3;
@@ -194,6 +194,30 @@ impl Crossing {
     #[inline]
     pub fn eta_it(&self) -> SampledSpectrum {
         SampledSpectrum(self.n_transmitted.0 / self.n_incident.0)
+    }
+
+    /// What the material at the hit `p` of object `object` is told about
+    /// this crossing by a ray at `cos_theta_i` to the normal on its side,
+    /// arriving `from_outside` or not, with or without total internal
+    /// reflection (`tir`).
+    #[inline]
+    pub fn interface(
+        &self,
+        scene: &Scene,
+        object: u32,
+        p: Vec3,
+        cos_theta_i: f32,
+        from_outside: bool,
+        tir: bool,
+    ) -> Interface {
+        Interface {
+            cos_theta_i,
+            n_incident: self.n_incident,
+            n_transmitted: self.n_transmitted,
+            from_outside,
+            tir,
+            p_object: scene.object_frames[object as usize].inv_point(p),
+        }
     }
 }
 

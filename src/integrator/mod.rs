@@ -4,6 +4,7 @@
 pub mod camera_path;
 pub mod caustics;
 pub mod media;
+pub mod path;
 pub mod render;
 pub mod whitted;
 

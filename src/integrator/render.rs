@@ -16,11 +16,12 @@
 
 use super::caustics::{CausticPass, CausticSink, PhotonSource};
 use super::media::{media_at, MediumStack};
+use super::path::path_radiance;
 use super::whitted::{radiance, Branch, Sampler};
 use crate::film::{
     sanitize, Film, FilmError, SpectralBins, SpectralFilm, SpectralTile, Tile, TileRect,
 };
-use crate::scene::Scene;
+use crate::scene::{Integrator, Scene};
 use crate::spectrum::{Cmf, SampledWavelengths};
 use glam::Vec2;
 use rand_pcg::Pcg32;
@@ -199,7 +200,7 @@ fn render_tile(
         let lambda_rotation = state.rotations[index];
         for i in samples.clone() {
             let u_lambda = ((i as f32 + rng.next_1d()) / s.spp as f32 + lambda_rotation).fract();
-            let wl = SampledWavelengths::sample_visible(u_lambda);
+            let mut wl = SampledWavelengths::sample_visible(u_lambda);
             let jitter = rng.next_2d();
             let u_pixel = if i < strata * strata {
                 Vec2::new(
@@ -216,7 +217,10 @@ fn render_tile(
                 s.width,
                 s.height,
             );
-            let l = radiance(scene, &Branch::camera(ray, media), &wl, &mut rng);
+            let l = match s.integrator {
+                Integrator::Whitted => radiance(scene, &Branch::camera(ray, media), &wl, &mut rng),
+                Integrator::Path => path_radiance(scene, ray, media, &mut wl, &mut rng),
+            };
             let mut xyz = wl.to_xyz(l, cmf);
             let caustic = rng.caustics.as_mut().map(|(_, sink)| &mut **sink);
             if let Some(sink) = &caustic {

@@ -35,7 +35,6 @@ use super::camera_path::PathNode;
 use super::caustics::{CausticPass, CausticSink, GatherPoint};
 use super::media::{crossing, medium_sigma_a, Crossing, MediumStack};
 use crate::geometry::{offset_origin, Hit, Ray};
-use crate::material::Interface;
 use crate::optics::{beer_transmittance, reflect, refract};
 use crate::scene::Dispersion;
 use crate::scene::{Light, Scene, Surface};
@@ -298,14 +297,14 @@ pub fn radiance(
 
     // Reflected and transmitted rays.
     let refraction = Refraction::new(wo, n, ray.dir, cross.eta_it(), interface, branch.lane);
-    let at = Interface {
-        cos_theta_i: wo.dot(n),
-        n_incident: cross.n_incident,
-        n_transmitted: cross.n_transmitted,
-        from_outside: entering,
-        tir: refraction.total_internal_reflection(),
-        p_object: scene.object_frames[object as usize].inv_point(hit.p),
-    };
+    let at = cross.interface(
+        scene,
+        object,
+        hit.p,
+        wo.dot(n),
+        entering,
+        refraction.total_internal_reflection(),
+    );
     let split = mat.split(&at, wl);
     // The record of this hit for the children (see `camera_path`), kept
     // only where a caustic gather may replay it: with caustics on, for
@@ -402,17 +401,29 @@ fn trace_or_terminate(
     radiance(scene, branch, wl, sampler)
 }
 
+/// How far a shadow ray that has `remaining` metres to go to its light
+/// looks: a sphere light's surface is itself a primitive, and near its
+/// silhouette the sampled distance and the ray's hit are both
+/// ill-conditioned, so the ray is traced a little past the sampled point
+/// and reaches the light if the first thing it meets is the light itself;
+/// other lights have no surface, and only hits short of them count.
+#[inline]
+pub fn shadow_reach(remaining: f32, sphere_light: bool) -> f32 {
+    if sphere_light {
+        remaining * (1.0 + 1e-3)
+    } else {
+        remaining * (1.0 - 1e-4)
+    }
+}
+
 /// The shadow-ray visibility V of light `light` from the hit: 1 if the ray
 /// reaches the sampled point `distance` away in direction `wi`, 0 behind an
 /// opaque object, and the transmittance of the transparent objects in between
 /// otherwise (interface transmittance times Beer–Lambert, unbent).
 ///
-/// A sphere light's surface is itself a primitive, and near its silhouette the
-/// sampled distance and the ray's hit are both ill-conditioned, so the ray is
-/// traced a little past the sampled point and reaches the light if the first
-/// thing it meets is the light itself (or nothing, for a grazing ray that
-/// rounding makes miss). Other lights have no surface: only hits short of them
-/// count.
+/// The ray looks as far as [`shadow_reach`] says; a ray towards a sphere
+/// light that meets nothing (a grazing one that rounding makes miss) reaches
+/// it.
 #[allow(clippy::too_many_arguments)]
 fn visibility(
     scene: &Scene,
@@ -437,11 +448,7 @@ fn visibility(
         } else {
             f32::INFINITY
         };
-        let t_max = if is_sphere {
-            remaining * (1.0 + 1e-3)
-        } else {
-            remaining * (1.0 - 1e-4)
-        };
+        let t_max = shadow_reach(remaining, is_sphere);
         let ray = Ray::new(origin, wi);
         sampler.rays += 1;
         let Some(h) = scene.accel.intersect(&ray, 0.0, t_max) else {
@@ -472,14 +479,7 @@ fn visibility(
             Crossing::sheet(scene, &media, wl)
         };
         v *= beer_transmittance(medium_sigma_a(scene, c.before, wl), h.t);
-        let at = Interface {
-            cos_theta_i: h.n_geom.dot(wi).abs(),
-            n_incident: c.n_incident,
-            n_transmitted: c.n_transmitted,
-            from_outside: entering,
-            tir: false,
-            p_object: scene.object_frames[object as usize].inv_point(h.p),
-        };
+        let at = c.interface(scene, object, h.p, h.n_geom.dot(wi).abs(), entering, false);
         v *= mat.shadow_transmittance(&at, wl);
         media = c.after;
         if v.is_black() {

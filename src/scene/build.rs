@@ -4,8 +4,8 @@
 use super::error::{BuildError, KeyPath};
 use super::format::*;
 use super::{
-    Background, CausticSettings, Dispersion, Light, RenderSettings, Scene, SceneSphere, Surface,
-    WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
+    Background, CausticSettings, Dispersion, Integrator, Light, RenderSettings, Scene, SceneSphere,
+    Surface, WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
 };
 use crate::geometry::{self, Accel, Camera, Filter, GeometryError, Primitive, Transform};
 use crate::material::{CoatedBase, Material};
@@ -279,8 +279,22 @@ fn render_settings(r: &RenderDef, ctx: &Context, path: &KeyPath) -> Result<Rende
     };
     let whitted = whitted_settings(&r.whitted, ctx, &path.key("whitted"))?;
     let caustics = caustic_settings(&r.caustics, &path.key("caustics"))?;
+    let integrator = match r.integrator {
+        IntegratorDef::Whitted => Integrator::Whitted,
+        IntegratorDef::Path => Integrator::Path,
+    };
+    if integrator == Integrator::Path && caustics.is_some() {
+        return Err(BuildError::new(
+            &path.key("caustics").key("enabled"),
+            "photon-mapped caustics belong to the Whitted tree; the path tracer \
+             (integrator = \"path\") finds caustics by its own paths: set enabled = false \
+             or integrator = \"whitted\""
+                .to_string(),
+        ));
+    }
     Ok(RenderSettings {
         whitted,
+        integrator,
         caustics,
         width,
         height,

@@ -59,6 +59,8 @@ pub struct RenderDef {
     pub filter: FilterDef,
     /// Colour-matching functions: `"1931"` (2°) or `"1964"` (10°).
     pub observer: ObserverDef,
+    /// `"whitted"` (the recursive ray tree) or `"path"` (path tracing).
+    pub integrator: IntegratorDef,
     /// `[render.whitted]`: the ray tree's global scales and rules.
     pub whitted: WhittedDef,
     /// `[render.caustics]`: photon mapping of caustics.
@@ -232,10 +234,22 @@ impl Default for RenderDef {
             eps_scale: crate::geometry::DEFAULT_EPS_SCALE as f64,
             filter: FilterDef::default(),
             observer: ObserverDef::Cie1931,
+            integrator: IntegratorDef::Whitted,
             whitted: WhittedDef::default(),
             caustics: CausticsDef::default(),
         }
     }
+}
+
+/// `integrator = "whitted" | "path"`.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum IntegratorDef {
+    /// The recursive Whitted ray tree.
+    #[default]
+    Whitted,
+    /// Unidirectional path tracing with next-event estimation.
+    Path,
 }
 
 /// The CIE observer: `"1931"` or `"1964"` (also written as a number).

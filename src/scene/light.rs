@@ -97,6 +97,10 @@ pub struct LightSample {
     /// Incident radiance divided by the sampling pdf (for delta lights, the
     /// irradiance at normal incidence): multiply by f_r |cos θi|.
     pub li: SampledSpectrum,
+    /// The solid-angle density `wi` was drawn with, for multiple importance
+    /// sampling; `None` for a delta light (point, spot, beam, directional),
+    /// which no other strategy can find.
+    pub pdf: Option<f32>,
 }
 
 impl Light {
@@ -120,6 +124,7 @@ impl Light {
                     wi,
                     distance: r,
                     li: intensity.sample(wl) / r2,
+                    pdf: None,
                 })
             }
             Light::Spot {
@@ -139,6 +144,7 @@ impl Light {
                     wi,
                     distance: r,
                     li: intensity.sample(wl) * (falloff / r2),
+                    pdf: None,
                 })
             }
             Light::Beam {
@@ -158,6 +164,7 @@ impl Light {
                     wi: -*direction,
                     distance: along,
                     li: irradiance.sample(wl),
+                    pdf: None,
                 })
             }
             Light::Directional {
@@ -167,6 +174,7 @@ impl Light {
                 wi: *to_light,
                 distance: f32::INFINITY,
                 li: irradiance.sample(wl),
+                pdf: None,
             }),
             Light::Sphere {
                 center,
@@ -177,6 +185,7 @@ impl Light {
                     wi,
                     distance,
                     li: radiance.sample(wl) / pdf,
+                    pdf: Some(pdf),
                 })
             }
             Light::Ambient { .. } => None,
@@ -194,6 +203,24 @@ impl Light {
             }
             Light::Sphere { radiance, .. } => Some(radiance),
             Light::Ambient { .. } => None,
+        }
+    }
+
+    /// The solid-angle density with which [`Light::sample_li`] from `p` draws
+    /// a direction that hits the light: for a sphere light seen from outside,
+    /// 1/(2π(1 − cos θ_max)) over the cone it subtends; `None` for the others.
+    pub fn pdf_li(&self, p: Vec3) -> Option<f32> {
+        match self {
+            Light::Sphere { center, radius, .. } => {
+                let dc2 = (*center - p).length_squared();
+                if dc2 <= radius * radius {
+                    return None;
+                }
+                let sin2 = radius * radius / dc2;
+                let cos_max = (1.0 - sin2).max(0.0).sqrt();
+                Some(1.0 / (2.0 * PI * (sin2 / (1.0 + cos_max))))
+            }
+            _ => None,
         }
     }
 

@@ -87,10 +87,24 @@ pub struct RenderSettings {
     pub filter: Filter,
     /// Colour-matching functions.
     pub observer: Observer,
+    /// Which algorithm renders the scene.
+    pub integrator: Integrator,
     /// The ray tree's global scales and rules.
     pub whitted: WhittedSettings,
     /// Photon mapping of caustics; `None` when off.
     pub caustics: Option<CausticSettings>,
+}
+
+/// The algorithm that turns the scene into an image.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Integrator {
+    /// The recursive Whitted ray tree (`integrator::whitted`), with the
+    /// `[render.whitted]` rules and, if on, photon-mapped caustics.
+    #[default]
+    Whitted,
+    /// Unidirectional spectral path tracing with next-event estimation and
+    /// multiple importance sampling (`integrator::path`).
+    Path,
 }
 
 /// The `[render.caustics]` table when caustics are on: progressive photon

@@ -5,7 +5,6 @@ use super::super::render::mix64;
 use super::super::whitted::facing;
 use super::{Photon, PhotonSource};
 use crate::geometry::{offset_origin, Ray};
-use crate::material::Interface;
 use crate::optics::{reflect, refract};
 use crate::scene::{Scene, Surface};
 use crate::spectrum::SampledWavelengths;
@@ -127,14 +126,14 @@ pub fn trace_photon(
         } else {
             Some(ray.dir)
         };
-        let at = Interface {
-            cos_theta_i: wo.dot(n),
-            n_incident: cross.n_incident,
-            n_transmitted: cross.n_transmitted,
-            from_outside: entering,
-            tir: refracted.is_none(),
-            p_object: scene.object_frames[object as usize].inv_point(hit.p),
-        };
+        let at = cross.interface(
+            scene,
+            object,
+            hit.p,
+            wo.dot(n),
+            entering,
+            refracted.is_none(),
+        );
         let split = mat.split(&at, &wl);
         let r = split.reflect.0.x * w.kr;
         let t = if refracted.is_some() {

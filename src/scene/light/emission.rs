@@ -13,6 +13,7 @@
 //! W · S(λ) / (the density of its wavelength) per photon traced.
 
 use super::{smoothstep, Light};
+use crate::geometry::sampling::{cone_direction, cosine_hemisphere, uniform_disc, uniform_sphere};
 use crate::geometry::{Aabb, Frame};
 use glam::{Vec2, Vec3};
 use std::f32::consts::PI;
@@ -168,45 +169,6 @@ impl Light {
             Light::Ambient { .. } => None,
         }
     }
-}
-
-/// A uniform direction on the unit sphere (pbrt-v4 `SampleUniformSphere`).
-#[inline]
-fn uniform_sphere(u: Vec2) -> Vec3 {
-    cone_direction(1.0 - 2.0 * u.x, u.y)
-}
-
-/// The local direction (+z up) with polar cosine `cos_theta` and azimuth
-/// 2π `u_phi`.
-#[inline]
-fn cone_direction(cos_theta: f32, u_phi: f32) -> Vec3 {
-    let sin_theta = (1.0 - cos_theta * cos_theta).max(0.0).sqrt();
-    let phi = 2.0 * PI * u_phi;
-    Vec3::new(sin_theta * phi.cos(), sin_theta * phi.sin(), cos_theta)
-}
-
-/// A uniform point in the unit disc by Shirley & Chiu's concentric map
-/// (pbrt-v4 `SampleUniformDiskConcentric`), which keeps strata compact.
-#[inline]
-fn uniform_disc(u: Vec2) -> Vec2 {
-    let o = 2.0 * u - Vec2::ONE;
-    if o == Vec2::ZERO {
-        return Vec2::ZERO;
-    }
-    let (r, theta) = if o.x.abs() > o.y.abs() {
-        (o.x, PI / 4.0 * (o.y / o.x))
-    } else {
-        (o.y, PI / 2.0 - PI / 4.0 * (o.x / o.y))
-    };
-    r * Vec2::new(theta.cos(), theta.sin())
-}
-
-/// A cosine-weighted direction about +z (Malley's method, pbrt-v4
-/// `SampleCosineHemisphere`).
-#[inline]
-fn cosine_hemisphere(u: Vec2) -> Vec3 {
-    let d = uniform_disc(u);
-    Vec3::new(d.x, d.y, (1.0 - d.length_squared()).max(0.0).sqrt())
 }
 
 #[cfg(test)]

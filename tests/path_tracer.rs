@@ -1,0 +1,222 @@
+//! The path tracer (`integrator = "path"`) against closed forms: white
+//! furnaces (a closed energy balance) and the irradiance of a spherical
+//! light.
+
+mod common;
+
+use glam::{DVec3, Vec3};
+use newton::integrator::render;
+use newton::scene::Scene;
+
+/// A furnace: the object `object` (a TOML shape and material) alone in a
+/// uniform background of radiance 0.5, seen by a 24×24 camera that also sees
+/// the background around it.
+fn furnace(materials: &str, object: &str, spp: u32) -> Scene {
+    common::scene(&format!(
+        r#"
+        [render]
+        width = 24
+        height = 24
+        spp = {spp}
+        max_depth = 64
+        integrator = "path"
+        [camera]
+        type = "perspective"
+        position = [0, 0, 4]
+        look_at = [0, 0, 0]
+        fov_deg = 35
+        [background]
+        spectrum = 0.5
+        {materials}
+        [[objects]]
+        {object}
+        "#
+    ))
+}
+
+/// Mean XYZ over the pixels and the largest per-pixel deviation from `y`.
+fn stats(scene: &Scene) -> (DVec3, f64) {
+    let (film, st) = render(scene, &|_| {}).unwrap();
+    assert_eq!(st.non_finite, 0);
+    let xyz = film.to_xyz();
+    let mean = xyz.iter().sum::<DVec3>() / xyz.len() as f64;
+    let worst = xyz.iter().map(|c| (c.y - 0.5).abs()).fold(0.0, f64::max);
+    (mean, worst)
+}
+
+#[test]
+fn a_white_lambertian_sphere_in_a_furnace_vanishes() {
+    // Albedo 1: every path ends in the background with its full weight, so
+    // every pixel's expected radiance is the background's (0.5: XYZ = 0.5
+    // each, as for any constant spectrum in newton's normalisation). The
+    // mean over 576 pixels × 64 samples has a standard error under 0.2 %.
+    let scene = furnace(
+        "[materials.white]\ntype = \"diffuse\"\nreflectance = 1.0",
+        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"white\"",
+        64,
+    );
+    let (mean, worst) = stats(&scene);
+    assert!(
+        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
+        "{mean}"
+    );
+    assert!(worst < 0.1, "a pixel is {worst} from 0.5");
+    // A Phong surface that is 60 % Lambertian and 40 % mirror also has
+    // albedo 1: the path picks the lobe or the mirror ray in proportion to
+    // their weights and divides by that probability
+    let scene = furnace(
+        "[materials.mixed]\ntype = \"phong\"\ndiffuse = 1.0\nkd = 0.6\nkr = 0.4\nmirror = 1.0",
+        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"mixed\"",
+        64,
+    );
+    let (mean, _) = stats(&scene);
+    assert!(
+        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
+        "mixed: {mean}"
+    );
+}
+
+#[test]
+fn a_grey_lambertian_sphere_reflects_its_albedo_of_the_furnace() {
+    // Albedo 0.8: a convex object never sees itself, so its radiance is
+    // 0.8 × 0.5 = 0.4 everywhere on it, from next-event estimation and the
+    // lobe samples combined by MIS; the pixels around show 0.5
+    let scene = furnace(
+        "[materials.grey]\ntype = \"diffuse\"\nreflectance = 0.8",
+        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"grey\"",
+        64,
+    );
+    let (film, _) = render(&scene, &|_| {}).unwrap();
+    let xyz = film.to_xyz();
+    let (w, h) = (scene.settings.width, scene.settings.height);
+    let (mut on, mut n_on, mut off, mut n_off) = (0.0, 0, 0.0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            // Only pixels whose filter footprint (two pixels around them
+            // cover the default Gaussian's radius) is wholly on or off it
+            let corners = [(-2.0, -2.0), (3.0, -2.0), (-2.0, 3.0), (3.0, 3.0)].map(|(dx, dy)| {
+                let r = scene
+                    .camera
+                    .generate_ray(x as f32 + dx, y as f32 + dy, w, h);
+                let b = r.origin.dot(r.dir);
+                b * b - (r.origin.length_squared() - 1.0) > 0.0
+            });
+            let v = xyz[(y * w + x) as usize].y;
+            if corners.iter().all(|&c| c) {
+                on += v;
+                n_on += 1;
+            } else if corners.iter().all(|&c| !c) {
+                off += v;
+                n_off += 1;
+            }
+        }
+    }
+    let (on, off) = (on / n_on as f64, off / n_off as f64);
+    assert!(n_on > 60 && n_off > 60, "{n_on} {n_off}");
+    assert!((on - 0.4).abs() < 0.006, "on the sphere {on}");
+    // (the four-wavelength estimate of a constant spectrum is itself noisy)
+    assert!((off - 0.5).abs() < 0.003, "background {off}");
+}
+
+#[test]
+fn lossless_glass_in_a_furnace_vanishes_with_and_without_dispersion() {
+    // Every path through a lossless dielectric (Fresnel choice between the
+    // mirror and the refracted ray, total internal reflection inside) ends
+    // in the background with weight 1: the sphere disappears. With N-SF11's
+    // dispersion the hero-only refraction must keep the colour white too.
+    for ior in ["1.5", "{ type = \"sellmeier\", preset = \"N-SF11\" }"] {
+        let scene = furnace(
+            &format!("[materials.glass]\ntype = \"dielectric\"\nior = {ior}"),
+            "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"glass\"",
+            64,
+        );
+        let (mean, _) = stats(&scene);
+        // The dispersive case keeps one wavelength of four inside the glass:
+        // more colour noise, still under 1 % on the mean
+        assert!(
+            (mean - DVec3::splat(0.5)).abs().max_element() < 0.01,
+            "ior {ior}: {mean}"
+        );
+    }
+}
+
+#[test]
+fn a_sphere_light_gives_its_closed_form_irradiance() {
+    // A Lambertian floor (ρ = 0.5) under a sphere light of radiance 1 and
+    // radius 0.5 centred 2 m above the origin, black background, depth 2
+    // (direct light only). A sphere wholly above the horizon gives the
+    // irradiance E = π L (r/d)² cos θ at distance d and zenith angle θ of its
+    // centre, so each pixel's radiance is ρ L (r/d)² cos θ (Lambert;
+    // pbrt-v4 §4.3). Light sampling and the lobe samples that hit the light
+    // are combined by MIS, so both strategies are tested.
+    let scene = common::scene(
+        r#"
+        [render]
+        width = 32
+        height = 24
+        spp = 64
+        max_depth = 2
+        integrator = "path"
+        [camera]
+        type = "perspective"
+        position = [3, 1.2, 0]
+        look_at = [0, 0, 0]
+        fov_deg = 30
+        [background]
+        spectrum = 0.0
+        [materials.floor]
+        type = "diffuse"
+        reflectance = 0.5
+        [[lights]]
+        type = "sphere"
+        center = [0, 2, 0]
+        radius = 0.5
+        spectrum = 1.0
+        [[objects]]
+        shape = { type = "plane", point = [0, 0, 0], normal = [0, 1, 0] }
+        material = "floor"
+        "#,
+    );
+    let (film, _) = render(&scene, &|_| {}).unwrap();
+    let xyz = film.to_xyz();
+    let (w, h) = (scene.settings.width, scene.settings.height);
+    let (mut got, mut want) = (0.0, 0.0);
+    for y in 0..h {
+        for x in 0..w {
+            let r = scene
+                .camera
+                .generate_ray(x as f32 + 0.5, y as f32 + 0.5, w, h);
+            if r.dir.y >= -1e-3 {
+                continue;
+            }
+            // Expected at the pixel centre's floor point; the floor's
+            // radiance varies slowly across a pixel
+            let t = -r.origin.y / r.dir.y;
+            let p = r.origin + t * r.dir;
+            let to_c = Vec3::new(0.0, 2.0, 0.0) - p;
+            let d2 = to_c.length_squared() as f64;
+            let cos = (to_c.y as f64) / d2.sqrt();
+            want += 0.5 * 0.25 / d2 * cos;
+            got += xyz[(y * w + x) as usize].y;
+        }
+    }
+    // Over ~600 floor pixels × 64 samples the sum's standard error is well
+    // under 0.5 %; the pixel-centre approximation adds < 0.1 %
+    assert!((got / want - 1.0).abs() < 0.01, "{got} against {want}");
+}
+
+#[test]
+fn caustics_and_the_path_tracer_are_not_combined() {
+    let e = newton::scene::parse_scene(
+        "[render]\nintegrator = \"path\"\n[render.caustics]\nenabled = true\n[camera]\ntype = \"perspective\"\nposition = [0, 0, 5]\nlook_at = [0, 0, 0]\nfov_deg = 30\n",
+        "s.toml",
+        std::path::Path::new("."),
+    )
+    .err()
+    .unwrap()
+    .to_string();
+    assert!(
+        e.contains("render.caustics.enabled") && e.contains("integrator"),
+        "{e}"
+    );
+}
