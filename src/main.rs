@@ -449,6 +449,9 @@ fn run_bench(args: BenchArgs) -> Result<(), Failure> {
         }
     }
     bench_scene(&args, "soap-bubbles as water spheres", glass)?;
+    let (name, source) = scene::PATH_BENCH_SCENE;
+    let path = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
+    bench_scene(&args, name, path)?;
     bench_dispersion(&args)?;
     bench_caustics(&args)?;
     bench_mesh_scaling(&args)

@@ -48,6 +48,12 @@ pub const DISPERSION_BENCH_SCENES: [(&str, &str); 2] = [
     ),
 ];
 
+/// The scene `newton bench` measures the path tracer on.
+pub const PATH_BENCH_SCENE: (&str, &str) = (
+    "glass-and-copper (path)",
+    include_str!("../../scenes/glass-and-copper.toml"),
+);
+
 /// The scene `newton bench` measures photon mapping on.
 pub const CAUSTIC_BENCH_SCENE: (&str, &str) = (
     "prism-rainbow",
