@@ -343,7 +343,9 @@ fn check_output(path: &Path) -> Result<(), Failure> {
 }
 
 fn run_render(args: RenderArgs) -> Result<(), Failure> {
+    let load_start = Instant::now();
     let mut scene = load(args.scene.as_deref())?;
+    let load_seconds = load_start.elapsed().as_secs_f64();
     if !args.quiet {
         for w in &scene.warnings {
             eprintln!("warning: {w}");
@@ -398,7 +400,10 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
         for path in [&args.exr, &args.spectral_exr].into_iter().flatten() {
             outputs += &format!(", {}", path.display());
         }
-        println!("{} → {outputs}", summary(&s, &stats, seconds));
+        println!(
+            "{}; scene loaded and BVH built in {load_seconds:.3} s → {outputs}",
+            summary(&s, &stats, seconds)
+        );
     }
     Ok(())
 }

@@ -119,15 +119,20 @@ impl Accel {
     /// Whether anything is hit with `t` in `(t_min, t_max)` (shadow rays);
     /// returns at the first hit found.
     pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
-        let hit_plane = self
-            .unbounded
-            .iter()
-            .any(|&index| self.prims[index as usize].occluded(ray, t_min, t_max));
+        self.occluded_except(ray, t_min, t_max, None)
+    }
+
+    /// Whether anything but the primitive with index `skip` is hit with `t`
+    /// in `(t_min, t_max)`: a shadow ray towards a light that is itself a
+    /// primitive looks a little past the point it aims at, and the light
+    /// does not block itself.
+    pub fn occluded_except(&self, ray: &Ray, t_min: f32, t_max: f32, skip: Option<u32>) -> bool {
+        let blocks = |index: u32, t_far: f32| {
+            Some(index) != skip && self.prims[index as usize].occluded(ray, t_min, t_far)
+        };
         let mut t_far = t_max;
-        hit_plane
-            || self.traverse(ray, t_min, &mut t_far, |index, t_far| {
-                self.prims[index as usize].occluded(ray, t_min, *t_far)
-            })
+        self.unbounded.iter().any(|&index| blocks(index, t_max))
+            || self.traverse(ray, t_min, &mut t_far, |index, t_far| blocks(index, *t_far))
     }
 
     /// The primitive with index `idx` in the list given to [`Accel::new`],

@@ -29,6 +29,9 @@ pub struct Sphere {
     radius: f32,
     /// Unit sphere → world.
     unit_to_world: Transform,
+    /// Whether hits compute `uv` (an `atan2` and an `acos`); without it
+    /// [`Hit::uv`] is zero.
+    uv: bool,
 }
 
 impl Sphere {
@@ -47,7 +50,14 @@ impl Sphere {
             center,
             radius,
             unit_to_world: local.then(xf)?,
+            uv: true,
         })
+    }
+
+    /// The same sphere, its hits without texture coordinates (`uv` zero):
+    /// for surfaces whose material does not vary over them.
+    pub fn without_uv(self) -> Sphere {
+        Sphere { uv: false, ..self }
     }
 
     /// Centre in object space, metres.
@@ -108,15 +118,20 @@ impl Sphere {
             return None;
         }
         let n = self.unit_to_world.normal(p_obj);
-        let phi = p_obj.z.atan2(p_obj.x);
-        let phi = if phi < 0.0 { phi + TAU } else { phi };
-        let theta = p_obj.y.clamp(-1.0, 1.0).acos();
+        let uv = if self.uv {
+            let phi = p_obj.z.atan2(p_obj.x);
+            let phi = if phi < 0.0 { phi + TAU } else { phi };
+            let theta = p_obj.y.clamp(-1.0, 1.0).acos();
+            Vec2::new(phi / TAU, theta / PI)
+        } else {
+            Vec2::ZERO
+        };
         Some(Hit {
             t,
             p: self.unit_to_world.point(p_obj),
             n_geom: n,
             n_shading: n,
-            uv: Vec2::new(phi / TAU, theta / PI),
+            uv,
             prim: 0,
         })
     }

@@ -33,7 +33,7 @@ use super::whitted::{facing, shadow_reach, Sampler};
 use crate::geometry::sampling::uniform_sphere;
 use crate::geometry::{offset_origin, Ray};
 use crate::optics::{beer_transmittance, reflect, refract};
-use crate::scene::{Light, Scene, Surface};
+use crate::scene::{Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::{Vec3, Vec4};
 use std::f32::consts::PI;
@@ -241,7 +241,9 @@ pub fn path_radiance(
 }
 
 /// Whether a shadow ray from `p` along `wi` reaches `distance` (or, for a
-/// sphere light `light`, the light's own surface) without meeting anything.
+/// sphere light `light`, the light's own surface) without meeting anything:
+/// an any-hit query, which stops at the first blocker and computes no
+/// normal or texture coordinates.
 fn unoccluded(
     scene: &Scene,
     p: Vec3,
@@ -252,19 +254,15 @@ fn unoccluded(
     sampler: &mut Sampler,
 ) -> bool {
     let origin = offset_origin(p, n_geom, wi, scene.settings.eps_scale);
-    let is_sphere = light.is_some_and(|k| matches!(scene.lights[k as usize], Light::Sphere { .. }));
+    let surface = light.and_then(|k| scene.light_primitives[k as usize]);
     let remaining = if distance.is_finite() {
         (p + wi * distance - origin).dot(wi)
     } else {
         f32::INFINITY
     };
-    let t_max = shadow_reach(remaining, is_sphere);
+    let t_max = shadow_reach(remaining, surface.is_some());
     sampler.rays += 1;
-    match scene.accel.intersect(&Ray::new(origin, wi), 0.0, t_max) {
-        None => true,
-        Some(h) => match scene.surfaces[h.prim as usize] {
-            Surface::Emitter(k) => is_sphere && Some(k) == light,
-            Surface::Object { .. } => false,
-        },
-    }
+    !scene
+        .accel
+        .occluded_except(&Ray::new(origin, wi), 0.0, t_max, surface)
 }

@@ -149,6 +149,16 @@ impl Material {
         }
     }
 
+    /// True if the material varies with the surface coordinates `uv` (a
+    /// checkerboard); surfaces of other materials need not compute them.
+    pub fn uses_uv(&self) -> bool {
+        match self {
+            Material::Diffuse(m) => m.checker.is_some(),
+            Material::Phong(m) => m.checker.is_some(),
+            _ => false,
+        }
+    }
+
     /// True if light can enter a medium behind the surface, i.e. if
     /// [`Material::ior`] is `Some`; it evaluates no index.
     #[inline]

@@ -17,10 +17,10 @@ use glam::Vec4;
 #[inline]
 pub fn beer_transmittance(sigma_a_per_m: SampledSpectrum, distance_m: f32) -> SampledSpectrum {
     // Optical depth τ = σ_a d, with 0 · ∞ = 0: no medium or no path, no loss
-    if distance_m == 0.0 {
+    let sigma = sigma_a_per_m.0;
+    if distance_m == 0.0 || sigma == Vec4::ZERO {
         return SampledSpectrum::ONE;
     }
-    let sigma = sigma_a_per_m.0;
     let tau = Vec4::select(sigma.cmpeq(Vec4::ZERO), Vec4::ZERO, sigma * distance_m);
     SampledSpectrum(-tau).exp()
 }

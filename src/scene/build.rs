@@ -82,14 +82,16 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
     let mut prims: Vec<Primitive> = Vec::new();
     let mut surfaces: Vec<Surface> = Vec::new();
     let mut lights = Vec::with_capacity(file.lights.len());
+    let mut light_primitives = Vec::with_capacity(file.lights.len());
     for (i, def) in file.lights.iter().enumerate() {
         let path = root.key("lights").index(i);
         let light = light(def, ctx, &path)?;
+        light_primitives.push(matches!(light, Light::Sphere { .. }).then_some(prims.len() as u32));
         if let Light::Sphere { center, radius, .. } = &light {
             // A sphere light is also a surface that rays can hit.
             let sphere = geometry::Sphere::new(*center, *radius, &Transform::IDENTITY)
                 .map_err(|e| BuildError::new(&path.key("radius"), e.to_string()))?;
-            prims.push(Primitive::Sphere(sphere));
+            prims.push(Primitive::Sphere(sphere.without_uv()));
             surfaces.push(Surface::Emitter(lights.len() as u32));
         }
         lights.push(light);
@@ -117,7 +119,14 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             Some(t) => transform(t, &path.key("transform"))?,
             None => Transform::IDENTITY,
         };
-        let shape_prims = shape(&obj.shape, &xf, ctx, &path.key("shape"))?;
+        let mut shape_prims = shape(&obj.shape, &xf, ctx, &path.key("shape"))?;
+        if !materials[m as usize].uses_uv() {
+            for p in &mut shape_prims {
+                if let Primitive::Sphere(s) = p {
+                    *s = s.clone().without_uv();
+                }
+            }
+        }
         if shape_prims.is_empty() {
             return Err(BuildError::new(
                 &path.key("shape"),
@@ -148,6 +157,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         object_frames,
         materials,
         lights,
+        light_primitives,
         background,
         warnings,
     })

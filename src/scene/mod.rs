@@ -203,6 +203,9 @@ pub struct Scene {
     pub materials: Vec<Material>,
     /// Lights.
     pub lights: Vec<Light>,
+    /// Per light (same index as in `lights`), the index of its surface in
+    /// `accel`: `Some` for sphere lights, `None` for lights without one.
+    pub light_primitives: Vec<Option<u32>>,
     /// What escaping rays see.
     pub background: Background,
     /// Things the user should know that do not stop the render, one per

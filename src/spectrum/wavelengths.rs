@@ -55,15 +55,65 @@ pub fn visible_wavelength_pdf(lambda_nm: f32) -> f32 {
 pub fn sample_visible_wavelength_pdf(u: f32) -> (f32, f32) {
     // f32 suffices: t has 24 bits, so λ is off by < 1e-4 nm and p by < 1e-6
     // relative (the density is smooth).
+    let wl = visible_lanes(Vec4::splat(u));
+    (wl.lambda.x, wl.pdf.x)
+}
+
+/// [`sample_visible_wavelength_pdf`] for four primary samples at once.
+#[inline]
+fn visible_lanes(u: Vec4) -> SampledWavelengths {
     let (lo, hi, a) = *visible_constants();
-    let (lo, hi) = (lo as f32, hi as f32);
+    let (lo, hi, a) = (lo as f32, hi as f32, a as f32);
     let t = lo + u * (hi - lo);
-    let lambda = VISIBLE_C as f32 + t.atanh() / VISIBLE_B as f32;
-    if !(LAMBDA_MIN_NM..=LAMBDA_MAX_NM).contains(&lambda) {
-        let lambda = lambda.clamp(LAMBDA_MIN_NM, LAMBDA_MAX_NM);
-        return (lambda, visible_wavelength_pdf(lambda));
+    let lambda = VISIBLE_C as f32 + atanh(t) * (1.0 / VISIBLE_B) as f32;
+    let pdf = a * (Vec4::ONE - t * t);
+    let inside =
+        lambda.cmpge(Vec4::splat(LAMBDA_MIN_NM)) & lambda.cmple(Vec4::splat(LAMBDA_MAX_NM));
+    if inside.all() {
+        return SampledWavelengths { lambda, pdf };
     }
-    (lambda, a as f32 * (1.0 - t * t))
+    // Rounding at the ends of the domain: clamp, with the density there
+    let lambda = lambda.clamp(Vec4::splat(LAMBDA_MIN_NM), Vec4::splat(LAMBDA_MAX_NM));
+    let exact = Vec4::from_array(lambda.to_array().map(visible_wavelength_pdf));
+    SampledWavelengths {
+        lambda,
+        pdf: Vec4::select(inside, pdf, exact),
+    }
+}
+
+/// atanh t = ½ ln((1 + t)/(1 − t)) for |t| < 1, by [`ln`]: absolute error
+/// below 2e-7 for the t of the visible density (|t| ≤ 0.971; libm's f32
+/// `atanh` is off by up to 4e-7 there), which moves λ by < 3e-5 nm. Four of these per camera sample made libm's `log1pf` a
+/// tenth of a path tracer's time (docs/performance.md).
+#[inline]
+fn atanh(t: Vec4) -> Vec4 {
+    0.5 * ln((Vec4::ONE + t) / (Vec4::ONE - t))
+}
+
+/// ln x for finite x > 0, four at a time, without libm: x = m · 2^e with m
+/// in [√½, √2), and ln m = 2 atanh s = 2 (s + s³/3 + … + s⁹/9) with
+/// s = (m − 1)/(m + 1), |s| ≤ 0.172, so the first omitted term is < 1e-9
+/// (Abramowitz & Stegun 4.1.27). Absolute error within a few f32 roundings
+/// of ln x. The exponent split is done on the bits lane by lane, the series
+/// 4-wide.
+#[inline]
+fn ln(x: Vec4) -> Vec4 {
+    let mut e = [0.0f32; 4];
+    let mut m = [0.0f32; 4];
+    for (k, x) in x.to_array().into_iter().enumerate() {
+        let bits = x.to_bits();
+        let mantissa = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+        // m in [√½, √2): halve the mantissas above √2
+        let big = mantissa > std::f32::consts::SQRT_2;
+        e[k] = (((bits >> 23) & 0xff) as i32 - 127 + big as i32) as f32;
+        m[k] = if big { 0.5 * mantissa } else { mantissa };
+    }
+    let (e, m) = (Vec4::from_array(e), Vec4::from_array(m));
+    let s = (m - Vec4::ONE) / (m + Vec4::ONE);
+    let s2 = s * s;
+    let series =
+        Vec4::ONE + s2 * (1.0 / 3.0 + s2 * (1.0 / 5.0 + s2 * (1.0 / 7.0 + s2 * (1.0 / 9.0))));
+    e * std::f32::consts::LN_2 + 2.0 * s * series
 }
 
 /// Maps u ∈ [0, 1) to a wavelength distributed by [`visible_wavelength_pdf`], nm.
@@ -87,16 +137,7 @@ impl SampledWavelengths {
     /// Samples a hero wavelength from u ∈ [0, 1) and its three rotations
     /// u + k/4 (mod 1), all from the visible density.
     pub fn sample_visible(u: f32) -> Self {
-        let mut lambda = [0.0; N_WAVELENGTHS];
-        let mut pdf = [0.0; N_WAVELENGTHS];
-        for k in 0..N_WAVELENGTHS {
-            let uk = (u + k as f32 / N_WAVELENGTHS as f32).fract();
-            (lambda[k], pdf[k]) = sample_visible_wavelength_pdf(uk);
-        }
-        Self {
-            lambda: Vec4::from_array(lambda),
-            pdf: Vec4::from_array(pdf),
-        }
+        visible_lanes((Vec4::splat(u) + Vec4::new(0.0, 0.25, 0.5, 0.75)).fract())
     }
 
     /// One wavelength `lambda_nm` in all four lanes, for a photon that
@@ -153,6 +194,54 @@ impl SampledWavelengths {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn fast_atanh_matches_f64() {
+        // Over the CDF's whole range of t, and across the √2 mantissa split
+        let (lo, hi, _) = *visible_constants();
+        let n = 100_000;
+        let (mut ours, mut libm) = (0.0f64, 0.0f64);
+        for i in 0..=n {
+            let t = (lo + (hi - lo) * i as f64 / n as f64) as f32;
+            let exact = (t as f64).atanh();
+            ours = ours.max((atanh(Vec4::splat(t)).x as f64 - exact).abs());
+            libm = libm.max((t.atanh() as f64 - exact).abs());
+        }
+        // Measured: 1.5e-7 here, 4.2e-7 for libm's f32 atanh: both are a
+        // few roundings of a result up to 2.1 (f32 spacing 2.4e-7 there)
+        assert!(ours < 2e-7 && ours <= libm, "ours {ours}, libm {libm}");
+        for x in [
+            1e-30f32,
+            0.5,
+            // Either side of the mantissa split at √2 (and at √½ = √2/2)
+            f32::from_bits(std::f32::consts::FRAC_1_SQRT_2.to_bits() - 1),
+            f32::from_bits(std::f32::consts::FRAC_1_SQRT_2.to_bits() + 1),
+            1.0,
+            std::f32::consts::SQRT_2,
+            f32::from_bits(std::f32::consts::SQRT_2.to_bits() + 1),
+            3.0,
+            1e30,
+        ] {
+            let error = (ln(Vec4::splat(x)).x as f64 - (x as f64).ln()).abs();
+            assert!(error < 2e-7 * (x as f64).ln().abs().max(1.0), "{x}");
+        }
+    }
+
+    #[test]
+    fn four_at_once_equal_one_at_a_time() {
+        for i in 0..10_000 {
+            let u = i as f32 / 10_000.0;
+            let wl = SampledWavelengths::sample_visible(u);
+            for k in 0..N_WAVELENGTHS {
+                let (lambda, pdf) = sample_visible_wavelength_pdf((u + k as f32 / 4.0).fract());
+                assert_eq!(
+                    (wl.lambda[k], wl.pdf[k]),
+                    (lambda, pdf),
+                    "u = {u}, lane {k}"
+                );
+            }
+        }
+    }
 
     #[test]
     fn pdf_integrates_to_one() {

@@ -1,0 +1,463 @@
+#!/usr/bin/env python3
+"""The newton–Mitsuba 3 race: the same scenes rendered by both, side by side.
+
+    python3 bench/race/race.py            # everything (about 15 minutes on 2 cores)
+    python3 bench/race/race.py --quick    # smaller images and fewer samples
+
+The first run makes a virtual environment in bench/race/.venv and installs
+Mitsuba 3.9.1 and numpy into it with pip; the script then runs itself inside
+it. Mitsuba's `llvm_ad_spectral` variant needs LLVM 19's shared library
+(Debian/Ubuntu: `apt-get install libllvm19`; the LLVM 14 and 15 libraries
+some systems carry are refused or crash on the first kernel); without it the
+script says so and races `scalar_spectral` only.
+
+Every scene is described once (`SCENES`) and written both as a newton TOML
+file and as a Mitsuba scene dictionary with the same camera, lights,
+materials, resolution, pixel filter (a one-pixel box) and depth. What has to
+be said to make them the same:
+
+- Mitsuba's default exterior index is air's (1.000277): `ext_ior = 1.0`.
+- Spectra: Mitsuba's `d65` and newton's `named = "D65"` are both the CIE
+  illuminant normalised to luminance Y = 1 before the scale; reflectances
+  are `uniform` spectra; copper is newton's own Johnson & Christy table
+  (spectra/metals/Cu.csv) handed to Mitsuba as `irregular` spectra, so the
+  comparison tests the renderers, not two data sets.
+- The floor: newton's infinite plane with its checker in metres; in Mitsuba
+  a 20 km square whose checkerboard `to_uv` scale makes the same 0.5 m
+  squares in the same places (its edge is 0.007° below the horizon, less
+  than a pixel).
+- Depth: both count path segments (`max_depth` 1 sees only emitters).
+- The Whitted scenes: newton's Whitted tree with point lights against
+  Mitsuba's path tracer. They compute the same image where every path
+  Mitsuba can find is one the tree traces: a point light is a delta, so
+  Mitsuba's paths end in a shadow ray from a diffuse vertex; the tree traces
+  exactly the camera → specular chain → diffuse → light paths. The scenes
+  therefore have a black background (the tree does not gather sky light at
+  diffuse surfaces), opaque shadow rays (Mitsuba's shadow rays stop at
+  glass), no contribution cut-off, and a depth that stops Mitsuba at the
+  specular chains the tree follows (Mitsuba depth = tree depth + 2), which
+  also rules out diffuse → specular → diffuse paths with the copper
+  sphere. With the glass sphere one such family survives at that depth:
+  the floor lit by the lamp's image in the sphere's outer surface (R ≈ 4 %,
+  over the small solid angle the sphere fills); the difference check
+  reports its size.
+
+Per scene the script reports both renderers' render time (median of
+`--runs`), Msamples/s and the ratio at equal spp; the time each needs to
+reach the same RMSE against a reference (both renderers' long renders
+averaged), extrapolated from the error at the race spp with RMSE ∝ 1/√spp;
+and whether the two long renders agree: the mean absolute difference of the
+two, against what noise alone gives (from two seeds of each). For the mesh
+scene it also reports newton's scene load + BVH build against Mitsuba's
+`load_dict`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent.parent
+VENV = HERE / ".venv"
+OUT = HERE / "out"
+MITSUBA = "mitsuba==3.9.1"
+
+
+def ensure_venv() -> None:
+    """Re-runs this script inside bench/race/.venv, making it first."""
+    if Path(sys.prefix).resolve() == VENV.resolve():
+        return
+    python = VENV / "bin" / "python"
+    if not python.exists():
+        print(f"making {VENV} and installing {MITSUBA} and numpy with pip", flush=True)
+        subprocess.run([sys.executable, "-m", "venv", str(VENV)], check=True)
+        subprocess.run(
+            [str(python), "-m", "pip", "install", "-q", MITSUBA, "numpy"], check=True
+        )
+    os.execv(str(python), [str(python), __file__, *sys.argv[1:]])
+
+
+# ---------------------------------------------------------------------------
+# The scenes, once
+
+
+@dataclass
+class Scene:
+    """One race scene, in terms both renderers can express."""
+
+    name: str
+    integrator: str  # newton's: "path" or "whitted"
+    newton_depth: int
+    mitsuba_depth: int
+    spheres: list = field(default_factory=list)  # (material, centre, radius)
+    mesh: dict | None = None  # {"ply": path, "scale", "translate", "material"}
+    sphere_light: bool = True  # the small spherical area light
+    point_light: bool = False
+    background: float = 0.05  # D65 scale; 0 = black
+    whitted: bool = False
+
+
+CAMERA = dict(position=[0.0, 1.2, 4.5], look_at=[0.0, 0.6, 0.0], fov_deg=40.0)
+LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
+POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
+FLOOR = dict(even=0.7, odd=0.2, size=0.5, half=1.0e4)
+
+
+def scenes(mesh_path: Path) -> list[Scene]:
+    sphere = ([0.0, 0.6, 0.0], 0.6)
+    return [
+        Scene("glass", "path", 16, 16, spheres=[("glass", *sphere)]),
+        Scene("copper", "path", 16, 16, spheres=[("copper", *sphere)]),
+        Scene(
+            "glass-whitted", "whitted", 2, 4, spheres=[("glass", *sphere)],
+            sphere_light=False, point_light=True, background=0.0, whitted=True,
+        ),
+        Scene(
+            "copper-whitted", "whitted", 1, 3, spheres=[("copper", *sphere)],
+            sphere_light=False, point_light=True, background=0.0, whitted=True,
+        ),
+        Scene(
+            "mesh-1M", "path", 2, 2,
+            mesh=dict(ply=mesh_path, scale=0.6, translate=[0.0, 0.63, 0.0]),
+        ),
+    ]
+
+
+def copper_table() -> tuple[list[float], list[float], list[float]]:
+    rows = [
+        line.split(",")
+        for line in (ROOT / "spectra/metals/Cu.csv").read_text().splitlines()
+        if line and not line.startswith("#") and not line.startswith("wavelength")
+    ]
+    return ([float(r[0]) for r in rows], [float(r[1]) for r in rows],
+            [float(r[2]) for r in rows])
+
+
+# ---------------------------------------------------------------------------
+# newton
+
+
+def newton_toml(sc: Scene, width: int, height: int, spp: int) -> str:
+    c = CAMERA
+    out = [
+        f"# The race scene '{sc.name}' (bench/race/race.py writes it)",
+        "[render]",
+        f"width = {width}\nheight = {height}\nspp = {spp}",
+        f'max_depth = {sc.newton_depth}\nintegrator = "{sc.integrator}"',
+        'filter = { type = "box", radius_px = 0.5 }',
+    ]
+    if sc.whitted:
+        out += ["[render.whitted]", 'shadows = "opaque"', "min_throughput = 0.0",
+                "termination = 0.0"]
+    out += [
+        "[camera]", 'type = "perspective"', f"position = {c['position']}",
+        f"look_at = {c['look_at']}", f"fov_deg = {c['fov_deg']}",
+        "[background]",
+        f'spectrum = {{ type = "named", name = "D65", scale = {sc.background} }}',
+        "[materials.floor]", 'type = "diffuse"', f"reflectance = {FLOOR['even']}",
+        f"checker = {{ reflectance = {FLOOR['odd']}, size = {FLOOR['size']} }}",
+        "[materials.glass]", 'type = "dielectric"', "ior = 1.5",
+        "[materials.copper]", 'type = "conductor"', 'metal = "Cu"',
+        "[materials.grey]", 'type = "diffuse"', "reflectance = 0.6",
+    ]
+    if sc.sphere_light:
+        out += ["[[lights]]", 'type = "sphere"', f"center = {LAMP['center']}",
+                f"radius = {LAMP['radius']}",
+                f'spectrum = {{ type = "named", name = "D65", scale = {LAMP["d65"]} }}']
+    if sc.point_light:
+        out += ["[[lights]]", 'type = "point"', f"position = {POINT['position']}",
+                f'spectrum = {{ type = "named", name = "D65", scale = {POINT["d65"]} }}']
+    for material, centre, radius in sc.spheres:
+        out += ["[[objects]]",
+                f'shape = {{ type = "sphere", center = {centre}, radius = {radius} }}',
+                f'material = "{material}"']
+    if sc.mesh:
+        m = sc.mesh
+        out += ["[[objects]]", f'shape = {{ type = "ply", path = "{m["ply"]}" }}',
+                f"transform = {{ scale = [{m['scale']}, {m['scale']}, {m['scale']}], "
+                f"translate = {m['translate']} }}",
+                'material = "grey"']
+    out += ["[[objects]]",
+            'shape = { type = "plane", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }',
+            'material = "floor"']
+    return "\n".join(out) + "\n"
+
+
+def newton_bin() -> Path:
+    subprocess.run(
+        ["cargo", "build", "--release", "--quiet", "--bin", "newton", "--bin", "newton-meshgen"],
+        cwd=ROOT, check=True,
+    )
+    return ROOT / "target/release/newton"
+
+
+def newton_render(sc: Scene, width: int, height: int, spp: int, seed: int, exr: Path):
+    """Renders with newton; returns (render seconds, load + BVH seconds)."""
+    toml = OUT / f"{sc.name}.toml"
+    toml.write_text(newton_toml(sc, width, height, spp))
+    run = subprocess.run(
+        [str(ROOT / "target/release/newton"), "render", str(toml), "--seed", str(seed),
+         "-o", str(exr.with_suffix(".png")), "--exr", str(exr)],
+        capture_output=True, text=True, check=True,
+    )
+    m = re.search(r" in ([0-9.]+) s: .*loaded and BVH built in ([0-9.]+) s", run.stdout)
+    if not m:
+        sys.exit(f"cannot read newton's summary line: {run.stdout!r}")
+    return float(m.group(1)), float(m.group(2))
+
+
+# ---------------------------------------------------------------------------
+# Mitsuba
+
+
+def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int) -> dict:
+    T = mi.ScalarTransform4f
+    c = CAMERA
+    d65 = lambda s: {"type": "d65", "scale": s}  # noqa: E731
+    uniform = lambda v: {"type": "uniform", "value": v}  # noqa: E731
+    wl, n, k = copper_table()
+    irregular = lambda v: {  # noqa: E731
+        "type": "irregular",
+        "wavelengths": ", ".join(map(str, wl)),
+        "values": ", ".join(map(str, v)),
+    }
+    materials = {
+        "glass": {"type": "dielectric", "int_ior": 1.5, "ext_ior": 1.0},
+        "copper": {"type": "conductor", "eta": irregular(n), "k": irregular(k)},
+        "grey": {"type": "diffuse", "reflectance": uniform(0.6)},
+    }
+    half = FLOOR["half"]
+    d = {
+        "type": "scene",
+        "integrator": {"type": "path", "max_depth": sc.mitsuba_depth},
+        "sensor": {
+            "type": "perspective",
+            "fov": c["fov_deg"],
+            "fov_axis": "y",
+            "to_world": T().look_at(origin=c["position"], target=c["look_at"], up=[0, 1, 0]),
+            "film": {"type": "hdrfilm", "width": width, "height": height,
+                     "rfilter": {"type": "box"}, "pixel_format": "rgb"},
+            "sampler": {"type": "independent", "sample_count": spp},
+        },
+        # newton's plane: u = x, v = −z, odd squares where ⌊u/s⌋ + ⌊v/s⌋ is
+        # odd. The rectangle's uv is ((x/h + 1)/2, (−z/h + 1)/2); scaled by
+        # 2h it is (x + h, −z + h), and Mitsuba 3.9's checkerboard, squares
+        # of 0.5 uv units, gives color1 where exactly one of the two cell
+        # indices is odd: newton's odd squares
+        "floor": {
+            "type": "rectangle",
+            "to_world": T().rotate(axis=[1, 0, 0], angle=-90).scale(half),
+            "bsdf": {"type": "diffuse", "reflectance": {
+                "type": "checkerboard", "color0": uniform(FLOOR["even"]),
+                "color1": uniform(FLOOR["odd"]),
+                "to_uv": T().scale([2 * half * 0.5 / FLOOR["size"]] * 2 + [1]),
+            }},
+        },
+    }
+    if sc.background > 0:
+        d["sky"] = {"type": "constant", "radiance": d65(sc.background)}
+    if sc.sphere_light:
+        d["lamp"] = {"type": "sphere", "center": LAMP["center"], "radius": LAMP["radius"],
+                     "emitter": {"type": "area", "radiance": d65(LAMP["d65"])}}
+    if sc.point_light:
+        d["point"] = {"type": "point", "position": POINT["position"],
+                      "intensity": d65(POINT["d65"])}
+    for i, (material, centre, radius) in enumerate(sc.spheres):
+        d[f"sphere{i}"] = {"type": "sphere", "center": centre, "radius": radius,
+                           "bsdf": materials[material]}
+    if sc.mesh:
+        m = sc.mesh
+        d["mesh"] = {"type": "ply", "filename": str(m["ply"]),
+                     "to_world": T().translate(m["translate"]).scale(m["scale"]),
+                     "bsdf": materials["grey"]}
+    return d
+
+
+class Mitsuba:
+    """One Mitsuba variant, set up for rendering race scenes."""
+
+    def __init__(self, variant: str, threads: int):
+        import drjit as dr
+        import mitsuba as mi
+
+        mi.set_variant(variant)
+        dr.set_thread_count(threads)
+        self.mi, self.dr, self.variant = mi, dr, variant
+
+    def load(self, sc: Scene, width: int, height: int, spp: int):
+        """The scene and the seconds load_dict took (reading, BVH build)."""
+        start = time.perf_counter()
+        scene = self.mi.load_dict(mitsuba_dict(self.mi, sc, width, height, spp))
+        return scene, time.perf_counter() - start
+
+    def render(self, scene, spp: int, seed: int, exr: Path | None) -> float:
+        """Renders; returns the seconds from the call to the evaluated image."""
+        start = time.perf_counter()
+        image = self.mi.render(scene, spp=spp, seed=seed)
+        self.dr.eval(image)
+        self.dr.sync_thread()
+        seconds = time.perf_counter() - start
+        if exr is not None:
+            self.mi.Bitmap(image).write(str(exr))
+        return seconds
+
+
+# ---------------------------------------------------------------------------
+# Images and errors
+
+
+def read_rgb(path: Path):
+    import mitsuba as mi
+    import numpy as np
+
+    return np.array(mi.Bitmap(str(path)), dtype=np.float64)[:, :, :3]
+
+
+def rmse(a, b) -> float:
+    """RMSE over the displayable range: linear values clamped to [0, 1], so
+    that a firefly counts as one wrong pixel, not as the whole error."""
+    import numpy as np
+
+    return float(np.sqrt(np.mean((np.clip(a, 0, 1) - np.clip(b, 0, 1)) ** 2)))
+
+
+def mad(a, b) -> float:
+    import numpy as np
+
+    return float(np.mean(np.abs(a - b)))
+
+
+def median(xs):
+    return statistics.median(xs)
+
+
+# ---------------------------------------------------------------------------
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="small images, few samples")
+    ap.add_argument("--runs", type=int, default=3, help="timed runs per renderer (median)")
+    ap.add_argument("--threads", type=int, default=os.cpu_count() or 2)
+    ap.add_argument("--scenes", default="", help="comma-separated subset of the scenes")
+    args = ap.parse_args()
+    ensure_venv()
+    import numpy as np
+
+    size, spp, ref_size, ref_spp = (512, 64, 256, 1024)
+    if args.quick:
+        size, spp, ref_size, ref_spp = (256, 16, 128, 256)
+    OUT.mkdir(parents=True, exist_ok=True)
+    newton_bin()
+    mesh_path = OUT / "bumpy-1M.ply"
+    if not mesh_path.exists():
+        subprocess.run([str(ROOT / "target/release/newton-meshgen"), "bumpy-sphere",
+                        "--triangles", "1000000", "-o", str(mesh_path)], check=True)
+    todo = scenes(mesh_path)
+    if args.scenes:
+        wanted = args.scenes.split(",")
+        todo = [s for s in todo if s.name in wanted]
+
+    variants = ["llvm_ad_spectral", "scalar_spectral"]
+    results = []
+    for variant in variants:
+        try:
+            mts = Mitsuba(variant, args.threads)
+        except Exception as e:  # the variant cannot start here
+            print(f"Mitsuba {variant} cannot run here ({e}); skipped", flush=True)
+            continue
+        for sc in todo:
+            r = {"scene": sc.name, "variant": variant, "size": size, "spp": spp}
+            # Equal spp: render time, medians of the runs
+            scene, load_s = mts.load(sc, size, size, spp)
+            mts.render(scene, spp, 0, None)  # compiles the kernels
+            m_times = [mts.render(scene, spp, 1 + i, OUT / f"{sc.name}-mts.exr")
+                       for i in range(args.runs)]
+            n_runs = [newton_render(sc, size, size, spp, 1 + i, OUT / f"{sc.name}-newton.exr")
+                      for i in range(args.runs)]
+            n_times = [t for t, _ in n_runs]
+            r.update(
+                newton_s=median(n_times), mitsuba_s=median(m_times),
+                newton_load_s=median([b for _, b in n_runs]), mitsuba_load_s=load_s,
+            )
+            samples = size * size * spp
+            r["newton_msps"] = samples / r["newton_s"] / 1e6
+            r["mitsuba_msps"] = samples / r["mitsuba_s"] / 1e6
+            r["ratio"] = r["newton_msps"] / r["mitsuba_msps"]
+            if variant == variants[0]:
+                r.update(compare(mts, sc, ref_size, ref_spp, np))
+                # Equal error, at the race size: both race images against the
+                # long renders' average (upsampled by pixel repetition would
+                # mix sizes, so the race image is box-downsampled instead)
+                ref = r.pop("_reference")
+                f = size // ref_size
+                down = lambda a: a.reshape(ref_size, f, ref_size, f, 3).mean(axis=(1, 3))  # noqa: E731
+                e_n = rmse(down(read_rgb(OUT / f"{sc.name}-newton.exr")), ref)
+                e_m = rmse(down(read_rgb(OUT / f"{sc.name}-mts.exr")), ref)
+                target = e_m
+                r["rmse_target"] = target
+                r["newton_rmse"], r["mitsuba_rmse"] = e_n, e_m
+                r["newton_time_to_target_s"] = r["newton_s"] * (e_n / target) ** 2
+                r["mitsuba_time_to_target_s"] = r["mitsuba_s"]
+            results.append(r)
+            print(json.dumps(r), flush=True)
+    (OUT / "results.json").write_text(json.dumps(results, indent=1))
+    report(results)
+
+
+def compare(mts: Mitsuba, sc: Scene, size: int, spp: int, np) -> dict:
+    """Two long renders of each renderer (two seeds): do they agree?"""
+    scene, _ = mts.load(sc, size, size, spp)
+    imgs = {}
+    for who in ("newton", "mts"):
+        for seed in (101, 102):
+            exr = OUT / f"{sc.name}-{who}-ref{seed}.exr"
+            if who == "newton":
+                newton_render(sc, size, size, spp, seed, exr)
+            else:
+                mts.render(scene, spp, seed, exr)
+            imgs[(who, seed)] = read_rgb(exr)
+    n1, n2, m1, m2 = (imgs[("newton", 101)], imgs[("newton", 102)],
+                      imgs[("mts", 101)], imgs[("mts", 102)])
+    n_mean, m_mean = (n1 + n2) / 2, (m1 + m2) / 2
+    # E|X − Y| for independent noisy X, Y grows as √(σx² + σy²): the two
+    # seeds' differences give the noise, and the averages' difference is
+    # what noise alone would give if the images agree
+    expected = np.sqrt((mad(n1, n2) ** 2 + mad(m1, m2) ** 2) / 4)
+    return {
+        "mad": mad(n_mean, m_mean),
+        "mad_noise": float(expected),
+        "mad_ratio": mad(n_mean, m_mean) / float(expected),
+        "mean_newton": float(n_mean.mean()),
+        "mean_mitsuba": float(m_mean.mean()),
+        "_reference": (n_mean + m_mean) / 2,
+    }
+
+
+def report(results: list[dict]) -> None:
+    print()
+    print("| scene | Mitsuba variant | newton s | Mitsuba s | newton Msamples/s | "
+          "Mitsuba Msamples/s | ratio | equal-error s (newton / Mitsuba) | "
+          "MAD / noise | mean newton / Mitsuba | load+BVH s (newton / Mitsuba) |")
+    print("|---" * 11 + "|")
+    for r in results:
+        eq = (f"{r['newton_time_to_target_s']:.2f} / {r['mitsuba_time_to_target_s']:.2f}"
+              if "rmse_target" in r else "—")
+        agree = f"{r['mad_ratio']:.2f}" if "mad_ratio" in r else "—"
+        means = (f"{r['mean_newton'] / r['mean_mitsuba']:.4f}" if "mean_newton" in r else "—")
+        print(f"| {r['scene']} | {r['variant']} | {r['newton_s']:.2f} | {r['mitsuba_s']:.2f} | "
+              f"{r['newton_msps']:.2f} | {r['mitsuba_msps']:.2f} | {r['ratio']:.2f} | {eq} | "
+              f"{agree} | {means} | {r['newton_load_s']:.3f} / {r['mitsuba_load_s']:.3f} |")
+
+
+if __name__ == "__main__":
+    main()
