@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The newton–Mitsuba 3 race: the same scenes rendered by both, side by side.
 
-    python3 bench/race/race.py            # everything (about 15 minutes on 2 cores)
+    python3 bench/race/race.py            # everything (about 17 minutes on 2 cores)
     python3 bench/race/race.py --quick    # smaller images and fewer samples
 
 The first run makes a virtual environment in bench/race/.venv and installs
@@ -23,9 +23,9 @@ be said to make them the same:
   (spectra/metals/Cu.csv) handed to Mitsuba as `irregular` spectra, so the
   comparison tests the renderers, not two data sets.
 - The floor: newton's infinite plane with its checker in metres; in Mitsuba
-  a 20 km square whose checkerboard `to_uv` scale makes the same 0.5 m
-  squares in the same places (its edge is 0.007° below the horizon, less
-  than a pixel).
+  a 100 m square whose checkerboard `to_uv` scale makes the same 0.5 m
+  squares in the same places, and a 20 km one 1 mm below it out to the
+  horizon (its edge is 0.007° below it, less than a pixel); see `floor`.
 - Depth: both count path segments (`max_depth` 1 sees only emitters).
 - The Whitted scenes: newton's Whitted tree with point lights against
   Mitsuba's path tracer. They compute the same image where every path
@@ -109,7 +109,7 @@ class Scene:
 CAMERA = dict(position=[0.0, 1.2, 4.5], look_at=[0.0, 0.6, 0.0], fov_deg=40.0)
 LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
 POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
-FLOOR = dict(even=0.7, odd=0.2, size=0.5, half=1.0e4)
+FLOOR = dict(even=0.7, odd=0.2, size=0.5, near=50.0, far=1.0e4, far_drop=1e-3)
 
 
 def scenes(mesh_path: Path) -> list[Scene]:
@@ -235,7 +235,6 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int) -> dict:
         "copper": {"type": "conductor", "eta": irregular(n), "k": irregular(k)},
         "grey": {"type": "diffuse", "reflectance": uniform(0.6)},
     }
-    half = FLOOR["half"]
     d = {
         "type": "scene",
         "integrator": {"type": "path", "max_depth": sc.mitsuba_depth},
@@ -248,20 +247,8 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int) -> dict:
                      "rfilter": {"type": "box"}, "pixel_format": "rgb"},
             "sampler": {"type": "independent", "sample_count": spp},
         },
-        # newton's plane: u = x, v = −z, odd squares where ⌊u/s⌋ + ⌊v/s⌋ is
-        # odd. The rectangle's uv is ((x/h + 1)/2, (−z/h + 1)/2); scaled by
-        # 2h it is (x + h, −z + h), and Mitsuba 3.9's checkerboard, squares
-        # of 0.5 uv units, gives color1 where exactly one of the two cell
-        # indices is odd: newton's odd squares
-        "floor": {
-            "type": "rectangle",
-            "to_world": T().rotate(axis=[1, 0, 0], angle=-90).scale(half),
-            "bsdf": {"type": "diffuse", "reflectance": {
-                "type": "checkerboard", "color0": uniform(FLOOR["even"]),
-                "color1": uniform(FLOOR["odd"]),
-                "to_uv": T().scale([2 * half * 0.5 / FLOOR["size"]] * 2 + [1]),
-            }},
-        },
+        "floor": floor(T, FLOOR["near"], 0.0, uniform),
+        "far-floor": floor(T, FLOOR["far"], -FLOOR["far_drop"], uniform),
     }
     if sc.background > 0:
         d["sky"] = {"type": "constant", "radiance": d65(sc.background)}
@@ -280,6 +267,30 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int) -> dict:
                      "to_world": T().translate(m["translate"]).scale(m["scale"]),
                      "bsdf": materials["grey"]}
     return d
+
+
+def floor(T, half: float, y: float, uniform) -> dict:
+    """A square of side 2·`half` at height `y` with newton's checkerboard.
+
+    newton's plane has u = x, v = −z and odd squares where ⌊u/s⌋ + ⌊v/s⌋ is
+    odd. The rectangle's uv is ((x/h + 1)/2, (−z/h + 1)/2); scaled by 2h it
+    is (x + h, −z + h), and Mitsuba 3.9's checkerboard, squares of 0.5 uv
+    units, gives color1 where exactly one of the two cell indices is odd:
+    newton's odd squares (h a whole number of squares keeps the phase).
+    f32 rounds that uv to 6e-8·2h m, so the near square is small (0.006 mm
+    at 50 m) and the far one, 1 mm lower and hidden by the near one where
+    they overlap, takes the floor to the horizon, where its 1.2 mm are
+    0.02 pixels.
+    """
+    return {
+        "type": "rectangle",
+        "to_world": T().translate([0, y, 0]).rotate(axis=[1, 0, 0], angle=-90).scale(half),
+        "bsdf": {"type": "diffuse", "reflectance": {
+            "type": "checkerboard", "color0": uniform(FLOOR["even"]),
+            "color1": uniform(FLOOR["odd"]),
+            "to_uv": T().scale([2 * half * 0.5 / FLOOR["size"]] * 2 + [1]),
+        }},
+    }
 
 
 class Mitsuba:
@@ -433,10 +444,16 @@ def compare(mts: Mitsuba, sc: Scene, size: int, spp: int, np) -> dict:
     # seeds' differences give the noise, and the averages' difference is
     # what noise alone would give if the images agree
     expected = np.sqrt((mad(n1, n2) ** 2 + mad(m1, m2) ** 2) / 4)
+    # The same on 8×8-pixel block means: noise falls 8×, a difference in the
+    # expected images (a colour, a brightness) does not, so this ratio is
+    # the sharper test; edges and sub-pixel placement average out
+    b = lambda a: a.reshape(size // 8, 8, size // 8, 8, 3).mean(axis=(1, 3))  # noqa: E731
+    expected8 = np.sqrt((mad(b(n1), b(n2)) ** 2 + mad(b(m1), b(m2)) ** 2) / 4)
     return {
         "mad": mad(n_mean, m_mean),
         "mad_noise": float(expected),
         "mad_ratio": mad(n_mean, m_mean) / float(expected),
+        "mad_ratio_8x8": mad(b(n_mean), b(m_mean)) / float(expected8),
         "mean_newton": float(n_mean.mean()),
         "mean_mitsuba": float(m_mean.mean()),
         "_reference": (n_mean + m_mean) / 2,
@@ -447,12 +464,13 @@ def report(results: list[dict]) -> None:
     print()
     print("| scene | Mitsuba variant | newton s | Mitsuba s | newton Msamples/s | "
           "Mitsuba Msamples/s | ratio | equal-error s (newton / Mitsuba) | "
-          "MAD / noise | mean newton / Mitsuba | load+BVH s (newton / Mitsuba) |")
+          "MAD / noise (8×8 blocks) | mean newton / Mitsuba | load+BVH s (newton / Mitsuba) |")
     print("|---" * 11 + "|")
     for r in results:
         eq = (f"{r['newton_time_to_target_s']:.2f} / {r['mitsuba_time_to_target_s']:.2f}"
               if "rmse_target" in r else "—")
-        agree = f"{r['mad_ratio']:.2f}" if "mad_ratio" in r else "—"
+        agree = (f"{r['mad_ratio']:.2f} ({r['mad_ratio_8x8']:.2f})"
+                 if "mad_ratio" in r else "—")
         means = (f"{r['mean_newton'] / r['mean_mitsuba']:.4f}" if "mean_newton" in r else "—")
         print(f"| {r['scene']} | {r['variant']} | {r['newton_s']:.2f} | {r['mitsuba_s']:.2f} | "
               f"{r['newton_msps']:.2f} | {r['mitsuba_msps']:.2f} | {r['ratio']:.2f} | {eq} | "

@@ -54,6 +54,15 @@ impl Plane {
         self.frame.n
     }
 
+    /// Whether the ray meets the plane with `t` in `(t_min, t_max)`; the
+    /// `t` of [`Plane::intersect`], without the hit point and `uv`.
+    #[inline]
+    pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
+        let denom = ray.dir.dot(self.frame.n);
+        let t = (self.point - ray.origin).dot(self.frame.n) / denom;
+        denom != 0.0 && t > t_min && t < t_max
+    }
+
     /// The intersection with `t` in `(t_min, t_max)`. `uv` are the
     /// coordinates of the hit point, in metres from [`Plane::point`], along
     /// the tangents of [`Frame::from_normal`] of the normal.
@@ -117,6 +126,33 @@ mod tests {
         assert!(pl
             .intersect(&Ray::new(Vec3::Y, Vec3::Y), 0.0, INF)
             .is_none());
+    }
+
+    #[test]
+    fn occluded_agrees_with_intersect() {
+        let pl = Plane::new(
+            Vec3::new(0.2, -1.0, 0.5),
+            Vec3::new(0.3, 1.0, -0.2),
+            &Transform::IDENTITY,
+        )
+        .unwrap();
+        let mut state = 12345u32;
+        let mut next = || {
+            state = state.wrapping_mul(747_796_405).wrapping_add(2_891_336_453);
+            (state >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+        };
+        for _ in 0..10_000 {
+            let o = Vec3::new(next(), next(), next()) * 3.0;
+            let d = Vec3::new(next(), next(), next()) + Vec3::splat(1e-3);
+            let ray = Ray::new(o, d.normalize());
+            let t_max = 4.0 * (next() + 1.0);
+            assert_eq!(
+                pl.occluded(&ray, 0.0, t_max),
+                pl.intersect(&ray, 0.0, t_max).is_some()
+            );
+        }
+        // Parallel to the plane: never
+        assert!(!pl.occluded(&Ray::new(Vec3::ZERO, Vec3::new(1.0, -0.3, 0.0)), 0.0, INF));
     }
 
     #[test]

@@ -90,7 +90,7 @@ impl Primitive {
             Primitive::Box(b) => b.occluded(ray, t_min, t_max),
             Primitive::Lens(l) => l.occluded(ray, t_min, t_max),
             Primitive::Triangle(tri) => tri.occluded(ray, t_min, t_max),
-            Primitive::Plane(pl) => pl.intersect(ray, t_min, t_max).is_some(),
+            Primitive::Plane(pl) => pl.occluded(ray, t_min, t_max),
         }
     }
 

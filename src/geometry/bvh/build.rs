@@ -167,7 +167,10 @@ fn split(items: &mut [BuildItem], bounds: &Aabb, sah_levels: usize) -> Option<(u
         }
         return Some((axis as u8, n / 2));
     }
-    let bucket = |c: Vec3| (((c[axis] - lo) / extent * SAH_BINS as f32) as usize).min(SAH_BINS - 1);
+    // A multiplication per item, not a division (the binning is most of a
+    // big mesh's build time)
+    let scale = SAH_BINS as f32 / extent;
+    let bucket = |c: Vec3| (((c[axis] - lo) * scale) as usize).min(SAH_BINS - 1);
     let mut counts = [0usize; SAH_BINS];
     let mut boxes = [Aabb::EMPTY; SAH_BINS];
     for it in items.iter() {
