@@ -497,9 +497,11 @@ fn resident_bytes() -> Option<u64> {
 /// the bench size and 4 spp) and memory of bumpy spheres of 10³ to 10⁶
 /// triangles, then the 10⁵ one on one thread against all.
 fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
+    use glam::Vec3;
     use newton::geometry::bumpy_sphere::BumpySphere;
-    use newton::geometry::{mesh_triangles, Accel, Transform};
+    use newton::geometry::{mesh_triangles, Accel, Instance, Primitive, Transform};
     use newton::scene::Surface;
+    use std::sync::Arc;
     let scene_with =
         |triangles: u64, threads: Option<u32>| -> Result<(Scene, f64, Option<u64>), Failure> {
             let mut scene = scene::parse_scene(MESH_BENCH_SCENE, "mesh bench", Path::new("."))
@@ -539,8 +541,12 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
                 with_threads(threads, || render(scene, &|_| {}))?.map_err(Failure::runtime)?;
             Ok((start.elapsed().as_secs_f64(), stats))
         };
+    let mut one_copy = None;
     for triangles in [1_000, 10_000, 100_000, 1_000_000] {
         let (scene, build, memory) = scene_with(triangles, args.threads)?;
+        if triangles == 100_000 {
+            one_copy = memory;
+        }
         let n = scene.surfaces.len();
         let (seconds, stats) = time_render(&scene, args.threads)?;
         let per_million = memory.map_or("n/a".to_string(), |m| {
@@ -557,6 +563,52 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
             stats.rays as f64 / seconds / 1e6
         );
     }
+    // Instancing: the 10⁵-triangle sphere built once and placed 100 times
+    let (mut scene, ..) = scene_with(100_000, args.threads)?;
+    let n = scene.surfaces.len();
+    let before = resident_bytes();
+    let start = Instant::now();
+    let shared = Arc::new(std::mem::replace(&mut scene.accel, Accel::new(Vec::new())));
+    let instances = (0..100)
+        .map(|k| {
+            let at = Vec3::new((k % 10) as f32 - 4.5, (k / 10) as f32 - 4.5, 0.0) * 0.22;
+            let xf = Transform::from_scale_rotate_translate(
+                Vec3::splat(0.1),
+                Some((Vec3::Y, k as f32 * 17.0)),
+                at,
+            )
+            .map_err(Failure::runtime)?;
+            Ok(Primitive::from(Instance::new(shared.clone(), xf)))
+        })
+        .collect::<Result<Vec<_>, Failure>>()?;
+    scene.accel = with_threads(args.threads, || Accel::new(instances))?;
+    let build = start.elapsed().as_secs_f64();
+    let memory = resident_bytes()
+        .zip(before)
+        .map(|(a, b)| a.saturating_sub(b));
+    scene.surfaces = (0..100)
+        .map(|k| Surface::Object {
+            material: 0,
+            object: k,
+        })
+        .collect();
+    scene.object_frames = vec![Transform::IDENTITY; 100];
+    let (seconds, stats) = time_render(&scene, args.threads)?;
+    let mb = |m: Option<u64>| m.map_or("n/a".to_string(), |m| format!("{:.2} MB", m as f64 / 1e6));
+    println!(
+        "bench: bumpy sphere of {n} triangles as 100 instances ({} triangles): top-level BVH \
+         built in {build:.4} s, {}×{}, 4 spp in {seconds:.3} s ({:.2} Mrays/s); the instances \
+         take {} (one copy of the mesh took {}, so 100 copies would take {})",
+        100 * n,
+        scene.settings.width,
+        scene.settings.height,
+        stats.rays as f64 / seconds / 1e6,
+        mb(memory),
+        mb(one_copy),
+        mb(one_copy.map(|m| 100 * m)),
+    );
+    drop(scene);
+
     let (scene, ..) = scene_with(100_000, args.threads)?;
     let (one, _) = time_render(&scene, Some(1))?;
     let (all, _) = time_render(&scene, args.threads)?;

@@ -956,3 +956,43 @@ fn bad_caustic_settings_name_the_key_and_the_valid_range() {
         );
     }
 }
+
+#[test]
+fn unknown_instanced_shape_lists_the_shapes() {
+    let dir = TestDir::new("unknown-instance");
+    dir.write(
+        "scene.toml",
+        &scene_with(concat!(
+            "[[objects]]\n",
+            "shape = { type = \"instance\", of = \"bunny\" }\n",
+            "material = \"red\"\n",
+            "[shapes.ball]\n",
+            "type = \"sphere\"\n",
+            "center = [0.0, 0.0, 0.0]\n",
+            "radius = 1.0",
+        )),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:35",
+        "objects[0].shape.of",
+        &["unknown shape \"bunny\"", "valid: ball"],
+    );
+}
+
+#[test]
+fn a_plane_cannot_be_a_named_shape() {
+    let dir = TestDir::new("plane-shape");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[shapes.ground]\ntype = \"plane\"\npoint = [0.0, 0.0, 0.0]\nnormal = [0.0, 1.0, 0.0]",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:8",
+        "shapes.ground.type",
+        &["a plane cannot be a named shape", "place it as an object"],
+    );
+}

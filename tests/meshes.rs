@@ -1,9 +1,13 @@
 //! Mesh files: the same mesh read from OBJ and from binary PLY renders the
-//! same image (to within the OBJ's six-decimal rounding).
+//! same image (to within the OBJ's six-decimal rounding); a mesh placed as
+//! instances renders as the same mesh placed directly, and its instances
+//! share one BVH.
 
 use newton::geometry::bumpy_sphere::BumpySphere;
+use newton::geometry::Primitive;
 use newton::integrator::render;
-use newton::scene::load_scene;
+use newton::scene::{load_scene, parse_scene};
+use std::path::Path;
 use std::path::PathBuf;
 
 fn scratch(name: &str) -> PathBuf {
@@ -64,4 +68,116 @@ material = "grey"
         .fold(0.0, f64::max);
     assert!(worst < 1e-3, "largest difference {worst}");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// Three bumpy spheres, each under its own transform, either as objects with
+/// the mesh inline or as instances of one `[shapes.bumpy]`.
+fn three_bumpy_spheres(instanced: bool) -> String {
+    let mesh = BumpySphere::new(16);
+    let list = |v: &[glam::Vec3]| {
+        v.iter()
+            .map(|p| format!("[{}, {}, {}]", p.x, p.y, p.z))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let inline = format!(
+        "{{ type = \"mesh\", positions = [{}], normals = [{}], indices = [{}] }}",
+        list(&mesh.positions),
+        list(&mesh.normals),
+        mesh.indices
+            .iter()
+            .map(|i| i.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let mut toml = String::from(
+        r#"[render]
+width = 64
+height = 40
+spp = 2
+max_depth = 2
+[camera]
+type = "perspective"
+position = [0.0, 1.0, 6.0]
+look_at = [0.0, 0.3, 0.0]
+fov_deg = 40.0
+[materials.grey]
+type = "diffuse"
+reflectance = 0.7
+[materials.glass]
+type = "dielectric"
+ior = 1.5
+[[lights]]
+type = "point"
+position = [3.0, 4.0, 4.0]
+spectrum = 10.0
+"#,
+    );
+    let placements = [
+        ("grey", "scale = 0.8, translate = [-1.8, 0.0, 0.0]"),
+        ("glass", "scale = [0.6, 1.1, 0.6], rotate = { axis = [1.0, 0.0, 1.0], angle_deg = 40.0 }, translate = [0.0, 0.4, 0.5]"),
+        ("grey", "rotate = { axis = [0.0, 1.0, 0.0], angle_deg = 75.0 }, translate = [1.9, 0.2, -0.5]"),
+    ];
+    for (material, xf) in placements {
+        let shape = if instanced {
+            r#"{ type = "instance", of = "bumpy" }"#.to_string()
+        } else {
+            inline.clone()
+        };
+        toml += &format!(
+            "[[objects]]\nshape = {shape}\nmaterial = \"{material}\"\ntransform = {{ {xf} }}\n"
+        );
+    }
+    if instanced {
+        toml += &format!("[shapes]\nbumpy = {inline}\n");
+    }
+    toml
+}
+
+#[test]
+fn instances_render_as_the_mesh_placed_directly() {
+    let direct = parse_scene(&three_bumpy_spheres(false), "direct.toml", Path::new(".")).unwrap();
+    let inst = parse_scene(&three_bumpy_spheres(true), "inst.toml", Path::new(".")).unwrap();
+    // One primitive per instance, all three sharing one BVH of the triangles
+    let shared: Vec<_> = inst
+        .accel
+        .primitives()
+        .iter()
+        .filter_map(|p| match p {
+            Primitive::Instance(i) => Some(i.shape().clone()),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(shared.len(), 3);
+    assert!(shared.iter().all(|s| std::sync::Arc::ptr_eq(s, &shared[0])));
+    assert_eq!(
+        direct.accel.primitives().len(),
+        3 * shared[0].primitives().len()
+    );
+    let (a, _) = render(&direct, &|_| {}).unwrap();
+    let (b, _) = render(&inst, &|_| {}).unwrap();
+    let (a, b) = (a.to_xyz(), b.to_xyz());
+    // The glass one puts the sphere behind it and the medium logic (which
+    // object a ray is inside) on the image too. Rays are transformed in one
+    // scene and vertices in the other, so the hits differ by float rounding:
+    // a ray through a silhouette or an edge may take the other side. Such
+    // pixels are few; elsewhere the images agree to 1e-4.
+    assert!(a.iter().any(|c| c.y > 0.05));
+    let differing = a
+        .iter()
+        .zip(&b)
+        .filter(|(p, q)| (**p - **q).abs().max_element() > 1e-4)
+        .count();
+    assert!(
+        differing * 100 <= a.len(),
+        "{differing} of {} pixels differ",
+        a.len()
+    );
+    let mean = |img: &[glam::DVec3]| img.iter().map(|c| c.y).sum::<f64>() / img.len() as f64;
+    assert!(
+        (mean(&a) - mean(&b)).abs() < 1e-3 * mean(&a),
+        "{} {}",
+        mean(&a),
+        mean(&b)
+    );
 }

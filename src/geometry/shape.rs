@@ -7,7 +7,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{Aabb, Cuboid, Lens, Plane, Ray, Sphere, Triangle};
+use super::{Aabb, Cuboid, Instance, Lens, Plane, Ray, Sphere, Triangle};
 
 /// A ray–surface intersection.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -55,16 +55,19 @@ impl Hit {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Primitive {
     /// A sphere, or an ellipsoid under a non-uniform scale.
-    Sphere(Sphere),
+    Sphere(Box<Sphere>),
     /// A box, axis-aligned in object space, under any transform.
-    Box(Cuboid),
+    Box(Box<Cuboid>),
     /// A spherical lens element (two spherical or flat faces and an edge).
-    Lens(Lens),
+    Lens(Box<Lens>),
     /// A single triangle (meshes are lists of these).
     Triangle(Triangle),
     /// An infinite plane; unbounded, so [`super::Accel`] tests it outside the
     /// BVH.
     Plane(Plane),
+    /// A shared shape with its own BVH, placed by a transform (two-level
+    /// instancing).
+    Instance(Box<Instance>),
 }
 
 impl Primitive {
@@ -78,6 +81,7 @@ impl Primitive {
             Primitive::Lens(l) => l.intersect(ray, t_min, t_max),
             Primitive::Triangle(tri) => tri.intersect(ray, t_min, t_max),
             Primitive::Plane(pl) => pl.intersect(ray, t_min, t_max),
+            Primitive::Instance(i) => i.intersect(ray, t_min, t_max),
         }
     }
 
@@ -91,6 +95,7 @@ impl Primitive {
             Primitive::Lens(l) => l.occluded(ray, t_min, t_max),
             Primitive::Triangle(tri) => tri.occluded(ray, t_min, t_max),
             Primitive::Plane(pl) => pl.occluded(ray, t_min, t_max),
+            Primitive::Instance(i) => i.occluded(ray, t_min, t_max),
         }
     }
 
@@ -102,12 +107,14 @@ impl Primitive {
             Primitive::Lens(l) => Some(l.bounds()),
             Primitive::Triangle(tri) => Some(tri.bounds()),
             Primitive::Plane(_) => None,
+            Primitive::Instance(i) => Some(i.bounds()),
         }
     }
 
     /// Whether the point `p` lies inside the primitive: inside a sphere, box or lens,
     /// or behind a plane's front face (the side its normal points away from).
-    /// `None` for a triangle, whose inside is defined only by its mesh.
+    /// `None` for a triangle, whose inside is defined only by its mesh; an
+    /// instance answers for its whole shape.
     pub fn contains(&self, p: Vec3) -> Option<bool> {
         match self {
             Primitive::Sphere(s) => Some(s.unit_to_world().inv_point(p).length_squared() < 1.0),
@@ -118,6 +125,7 @@ impl Primitive {
             Primitive::Lens(l) => Some(l.contains(p)),
             Primitive::Plane(pl) => Some((p - pl.point()).dot(pl.normal()) < 0.0),
             Primitive::Triangle(_) => None,
+            Primitive::Instance(i) => Some(i.contains(p)),
         }
     }
 
@@ -129,19 +137,25 @@ impl Primitive {
 
 impl From<Sphere> for Primitive {
     fn from(s: Sphere) -> Primitive {
-        Primitive::Sphere(s)
+        Primitive::Sphere(Box::new(s))
     }
 }
 
 impl From<Cuboid> for Primitive {
     fn from(b: Cuboid) -> Primitive {
-        Primitive::Box(b)
+        Primitive::Box(Box::new(b))
     }
 }
 
 impl From<Lens> for Primitive {
     fn from(l: Lens) -> Primitive {
-        Primitive::Lens(l)
+        Primitive::Lens(Box::new(l))
+    }
+}
+
+impl From<Instance> for Primitive {
+    fn from(i: Instance) -> Primitive {
+        Primitive::Instance(Box::new(i))
     }
 }
 
@@ -161,6 +175,18 @@ impl From<Plane> for Primitive {
 mod tests {
     use super::*;
     use crate::geometry::Transform;
+
+    #[test]
+    fn a_primitive_is_no_larger_than_a_triangle_and_its_tag() {
+        // Meshes are lists of primitives: the large shapes are boxed so that
+        // every triangle does not pay for a transform it does not have
+        let tagged = std::mem::size_of::<Triangle>() + std::mem::align_of::<Primitive>();
+        assert!(
+            std::mem::size_of::<Primitive>() <= tagged,
+            "{} > {tagged}",
+            std::mem::size_of::<Primitive>()
+        );
+    }
 
     #[test]
     fn containment_of_closed_shapes_and_half_spaces() {

@@ -14,6 +14,7 @@ use crate::spectrum::{Observer, Spectrum, SpectrumError, LAMBDA_MAX_NM, LAMBDA_M
 use glam::Vec3;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 mod material;
 
@@ -91,12 +92,13 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             // A sphere light is also a surface that rays can hit.
             let sphere = geometry::Sphere::new(*center, *radius, &Transform::IDENTITY)
                 .map_err(|e| BuildError::new(&path.key("radius"), e.to_string()))?;
-            prims.push(Primitive::Sphere(sphere.without_uv()));
+            prims.push(sphere.without_uv().into());
             surfaces.push(Surface::Emitter(lights.len() as u32));
         }
         lights.push(light);
     }
 
+    let shapes = named_shapes(file, ctx, &root.key("shapes"))?;
     let mut object_frames = Vec::with_capacity(file.objects.len());
     for (i, obj) in file.objects.iter().enumerate() {
         let path = root.key("objects").index(i);
@@ -119,11 +121,30 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             Some(t) => transform(t, &path.key("transform"))?,
             None => Transform::IDENTITY,
         };
-        let mut shape_prims = shape(&obj.shape, &xf, ctx, &path.key("shape"))?;
+        let mut shape_prims = match &obj.shape {
+            ShapeDef::Instance { of } => {
+                let shared = shapes.get(of.as_str()).ok_or_else(|| {
+                    let valid: Vec<&str> = shapes.keys().copied().collect();
+                    BuildError::new(
+                        &path.key("shape").key("of"),
+                        format!(
+                            "unknown shape \"{of}\"; valid: {}",
+                            if valid.is_empty() {
+                                "(none: define one in a [shapes.<name>] table)".to_string()
+                            } else {
+                                valid.join(", ")
+                            }
+                        ),
+                    )
+                })?;
+                vec![geometry::Instance::new(shared.clone(), xf).into()]
+            }
+            s => shape(s, &xf, ctx, &path.key("shape"))?,
+        };
         if !materials[m as usize].uses_uv() {
             for p in &mut shape_prims {
                 if let Primitive::Sphere(s) = p {
-                    *s = s.clone().without_uv();
+                    **s = s.as_ref().clone().without_uv();
                 }
             }
         }
@@ -715,15 +736,49 @@ fn transform(t: &TransformDef, path: &KeyPath) -> Result<Transform> {
     Transform::from_scale_rotate_translate(scale, rotate, translate).map_err(geometry_error(path))
 }
 
+/// The `[shapes.<name>]` tables, each built once in its own frame into a
+/// BVH that the objects placing it share. A plane cannot be one (an
+/// instance is a bounded primitive of the scene's BVH), nor an instance (two
+/// levels: instances of shapes, not of instances).
+fn named_shapes<'f>(
+    file: &'f SceneFile,
+    ctx: &Context,
+    path: &KeyPath,
+) -> Result<BTreeMap<&'f str, Arc<Accel>>> {
+    let mut shapes = BTreeMap::new();
+    for (name, def) in &file.shapes {
+        let path = path.key(name);
+        let why = match def {
+            ShapeDef::Plane { .. } => {
+                Some("a plane cannot be a named shape: it is unbounded; place it as an object")
+            }
+            ShapeDef::Instance { .. } => Some(
+                "a named shape cannot be an instance: instances place shapes, not other instances",
+            ),
+            _ => None,
+        };
+        if let Some(why) = why {
+            return Err(BuildError::new(&path.key("type"), why));
+        }
+        let prims = shape(def, &Transform::IDENTITY, ctx, &path)?;
+        if prims.is_empty() {
+            return Err(BuildError::new(
+                &path,
+                "this mesh has no triangles with an area (every face is degenerate or there are none)",
+            ));
+        }
+        shapes.insert(name.as_str(), Arc::new(Accel::new(prims)));
+    }
+    Ok(shapes)
+}
+
 fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<Vec<Primitive>> {
     let err = geometry_error(path);
     Ok(match s {
         ShapeDef::Sphere { center, radius } => {
             let c = vec3(center, &path.key("center"))?;
             let r = positive(*radius, &path.key("radius"))?;
-            vec![Primitive::Sphere(
-                geometry::Sphere::new(c, r, xf).map_err(err)?,
-            )]
+            vec![geometry::Sphere::new(c, r, xf).map_err(err)?.into()]
         }
         ShapeDef::Plane { point, normal } => {
             let p = vec3(point, &path.key("point"))?;
@@ -735,9 +790,7 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
         ShapeDef::Box { min, max } => {
             let lo = vec3(min, &path.key("min"))?;
             let hi = vec3(max, &path.key("max"))?;
-            vec![Primitive::Box(
-                geometry::Cuboid::new(lo, hi, xf).map_err(err)?,
-            )]
+            vec![geometry::Cuboid::new(lo, hi, xf).map_err(err)?.into()]
         }
         ShapeDef::Lens {
             front_radius,
@@ -749,9 +802,7 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
             let d = positive(*diameter, &path.key("diameter"))?;
             let r1 = lens_radius(*front_radius, d, &path.key("front_radius"))?;
             let r2 = lens_radius(*back_radius, d, &path.key("back_radius"))?;
-            vec![Primitive::Lens(
-                geometry::Lens::new(r1, r2, t, d, xf).map_err(err)?,
-            )]
+            vec![geometry::Lens::new(r1, r2, t, d, xf).map_err(err)?.into()]
         }
         ShapeDef::Triangle { vertices, normals } => {
             let mut p = [Vec3::ZERO; 3];
@@ -809,6 +860,10 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
             let mesh = geometry::load_ply(&full)
                 .map_err(|e| BuildError::new(&path.key("path"), e.to_string()))?;
             mesh.triangles(xf).map_err(err)?
+        }
+        // Placed by the objects loop, which never asks for one here
+        ShapeDef::Instance { .. } => {
+            return Err(BuildError::new(path, "an instance cannot be used here"));
         }
     })
 }

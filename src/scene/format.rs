@@ -29,6 +29,10 @@ pub struct SceneFile {
     /// `[materials.<name>]`: named materials, referenced by objects.
     #[serde(default)]
     pub materials: BTreeMap<String, MaterialDef>,
+    /// `[shapes.<name>]`: named shapes, built once and placed by objects
+    /// with `shape = { type = "instance", of = "<name>" }`.
+    #[serde(default)]
+    pub shapes: BTreeMap<String, ShapeDef>,
     /// `[[lights]]`.
     #[serde(default)]
     pub lights: Vec<LightDef>,
@@ -849,6 +853,12 @@ pub enum ShapeDef {
     Ply {
         /// Path of the `.ply` file.
         path: String,
+    },
+    /// The named shape `[shapes.<of>]`, shared, placed by the object's
+    /// transform.
+    Instance {
+        /// Name of a `[shapes.<name>]` table.
+        of: String,
     },
 }
 
