@@ -1,7 +1,8 @@
 //! Mesh files: the same mesh read from OBJ and from binary PLY renders the
 //! same image (to within the OBJ's six-decimal rounding); a mesh placed as
 //! instances renders as the same mesh placed directly, and its instances
-//! share one BVH.
+//! share one BVH; texture coordinates in OBJ and PLY files drive the
+//! checkerboard.
 
 use newton::geometry::bumpy_sphere::BumpySphere;
 use newton::geometry::Primitive;
@@ -180,4 +181,101 @@ fn instances_render_as_the_mesh_placed_directly() {
         mean(&a),
         mean(&b)
     );
+}
+
+/// A floor seen from straight above through an orthographic camera, 2 m
+/// across: `shape` fills the view.
+fn floor_from_above(shape: &str, checker_size: f32) -> String {
+    format!(
+        r#"[render]
+width = 64
+height = 64
+spp = 1
+max_depth = 0
+filter = {{ type = "box", radius_px = 0.5 }}
+[camera]
+type = "orthographic"
+position = [1.0, 3.0, -1.0]
+look_at = [1.0, 0.0, -1.0]
+up = [0.0, 0.0, -1.0]
+height_m = 2.0
+[materials.floor]
+type = "diffuse"
+reflectance = 0.8
+checker = {{ reflectance = 0.1, size = {checker_size} }}
+[[lights]]
+type = "directional"
+direction = [0.0, -1.0, 0.0]
+spectrum = 1.0
+[[objects]]
+shape = {shape}
+material = "floor"
+"#
+    )
+}
+
+#[test]
+fn texture_coordinates_from_obj_and_ply_drive_the_checkerboard() {
+    let dir = scratch("uv");
+    // A 2.2 m square in y = 0 (two triangles) whose (u, v) are the plane's
+    // own coordinates there, u = x and v = −z, in metres
+    let corners = [(-0.1, 0.1), (2.1, 0.1), (2.1, -2.1), (-0.1, -2.1)];
+    let mut obj = String::from("# a floor tile with texture coordinates\n");
+    let mut ply = String::from(
+        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n\
+         property float z\nproperty float u\nproperty float v\nelement face 2\n\
+         property list uchar int vertex_indices\nend_header\n",
+    );
+    for (x, z) in corners {
+        obj += &format!("v {x} 0 {z}\nvt {x} {}\n", -z);
+        ply += &format!("{x} 0 {z} {x} {}\n", -z);
+    }
+    obj += "f 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+    ply += "3 0 1 2\n3 0 2 3\n";
+    std::fs::write(dir.join("tile.obj"), obj).unwrap();
+    std::fs::write(dir.join("tile.ply"), ply).unwrap();
+    let render_of = |shape: &str| {
+        let path = dir.join("scene.toml");
+        std::fs::write(&path, floor_from_above(shape, 0.25)).unwrap();
+        let (film, _) = render(&load_scene(&path).unwrap(), &|_| {}).unwrap();
+        film.to_xyz()
+    };
+    let plane =
+        render_of(r#"{ type = "plane", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }"#);
+    let from_obj = render_of(r#"{ type = "obj", path = "tile.obj" }"#);
+    let from_ply = render_of(r#"{ type = "ply", path = "tile.ply" }"#);
+    // 8 × 8 squares of 0.25 m over the 2 m view: 8 pixels each. The
+    // triangles interpolate (u, v) exactly (they are affine in position),
+    // so only pixels whose one sample falls within rounding of a square's
+    // edge may differ
+    let differing = |img: &[glam::DVec3]| {
+        plane
+            .iter()
+            .zip(img)
+            .filter(|(p, q)| (p.y - q.y).abs() > 1e-6)
+            .count()
+    };
+    assert!(plane.iter().any(|c| c.y > 0.2) && plane.iter().any(|c| c.y < 0.05));
+    assert!(
+        differing(&from_obj) <= 8,
+        "{} pixels differ",
+        differing(&from_obj)
+    );
+    assert!(
+        differing(&from_ply) <= 8,
+        "{} pixels differ",
+        differing(&from_ply)
+    );
+    // Without the coordinates the squares would follow the barycentrics:
+    // a different picture
+    let bare = render_of(
+        r#"{ type = "mesh", positions = [[-0.1, 0.0, 0.1], [2.1, 0.0, 0.1], [2.1, 0.0, -2.1], [-0.1, 0.0, -2.1]], indices = [0, 1, 2, 0, 2, 3] }"#,
+    );
+    assert!(differing(&bare) > 1000, "{}", differing(&bare));
+    // The inline mesh takes them too
+    let inline = render_of(
+        r#"{ type = "mesh", positions = [[-0.1, 0.0, 0.1], [2.1, 0.0, 0.1], [2.1, 0.0, -2.1], [-0.1, 0.0, -2.1]], indices = [0, 1, 2, 0, 2, 3], uvs = [[-0.1, -0.1], [2.1, -0.1], [2.1, 2.1], [-0.1, 2.1]] }"#,
+    );
+    assert!(differing(&inline) <= 8, "{}", differing(&inline));
+    std::fs::remove_dir_all(&dir).ok();
 }

@@ -92,6 +92,16 @@ pub enum GeometryError {
         /// Number of positions given.
         positions: usize,
     },
+    /// A mesh with texture coordinates that are not one pair per vertex.
+    #[error(
+        "mesh has {uvs} texture coordinates for {positions} vertices; expected one per vertex"
+    )]
+    MeshUvCount {
+        /// Number of texture coordinates given.
+        uvs: usize,
+        /// Number of positions given.
+        positions: usize,
+    },
     /// A mesh vertex position with a NaN or infinite coordinate.
     #[error("mesh vertex {index} is not finite")]
     MeshNonFiniteVertex {

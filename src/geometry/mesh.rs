@@ -8,7 +8,7 @@
 //! does, so the number of primitives returned may be less than
 //! `indices.len() / 3`.
 
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 use super::{GeometryError, Primitive, Transform, Triangle};
 
@@ -31,6 +31,30 @@ pub fn mesh_triangles(
     normals: Option<&[Vec3]>,
     xf: &Transform,
 ) -> Result<Vec<Primitive>, GeometryError> {
+    mesh_triangles_with_uvs(positions, indices, normals, None, xf)
+}
+
+/// [`mesh_triangles`] with texture coordinates: `uvs`, if given, holds one
+/// (u, v) per position, which the triangles interpolate into [`super::Hit::uv`]
+/// (a checkerboard then follows the mesh's own mapping).
+///
+/// Errors: those of [`mesh_triangles`], and [`GeometryError::MeshUvCount`]
+/// if `uvs` is not one per vertex.
+pub fn mesh_triangles_with_uvs(
+    positions: &[Vec3],
+    indices: &[u32],
+    normals: Option<&[Vec3]>,
+    uvs: Option<&[Vec2]>,
+    xf: &Transform,
+) -> Result<Vec<Primitive>, GeometryError> {
+    if let Some(ts) = uvs {
+        if ts.len() != positions.len() {
+            return Err(GeometryError::MeshUvCount {
+                uvs: ts.len(),
+                positions: positions.len(),
+            });
+        }
+    }
     if !indices.len().is_multiple_of(3) {
         return Err(GeometryError::MeshIndexCount {
             count: indices.len(),
@@ -69,7 +93,10 @@ pub fn mesh_triangles(
         let n = world_normals.as_ref().map(|ns| idx.map(|i| ns[i]));
         // Skip faces that span no area
         if let Ok(tri) = Triangle::from_world(p, n) {
-            prims.push(Primitive::Triangle(tri));
+            prims.push(Primitive::Triangle(match uvs {
+                Some(ts) => tri.with_uvs(idx.map(|i| ts[i])),
+                None => tri,
+            }));
         }
     }
     Ok(prims)

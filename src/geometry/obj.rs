@@ -3,18 +3,19 @@
 //! Faces are triangulated (fan) and re-indexed so that one index addresses a
 //! position and its normal together (`tobj`'s `triangulate` and
 //! `single_index` options); points and lines are dropped. All objects and
-//! groups of the file are merged into one mesh. Materials (`mtllib`,
-//! `usemtl`) and texture coordinates are ignored: newton assigns materials
-//! in the scene file, per mesh. OBJ faces are counter-clockwise seen from
+//! groups of the file are merged into one mesh. Texture coordinates (`vt`)
+//! become the triangles' `uv` (a checkerboard follows them); materials
+//! (`mtllib`, `usemtl`) are ignored: newton assigns materials in the scene
+//! file, per mesh. OBJ faces are counter-clockwise seen from
 //! the front, which is newton's triangle convention.
 
 use std::fs::File;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
 
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
-use super::{mesh_triangles, GeometryError, Primitive, Transform};
+use super::{mesh_triangles_with_uvs, GeometryError, Primitive, Transform};
 
 /// An indexed triangle mesh read from an OBJ file, in the file's own
 /// coordinates (metres unless the scene says otherwise).
@@ -30,13 +31,23 @@ pub struct ObjMesh {
     /// `tobj` returns such an object's normals without saying which vertices
     /// they belong to.
     pub normals: Option<Vec<Vec3>>,
+    /// Texture coordinates (u, v), one per position, if any object has them;
+    /// the vertices of objects without them get NaN, and their triangles
+    /// report barycentrics as their `uv`.
+    pub uvs: Option<Vec<Vec2>>,
 }
 
 impl ObjMesh {
     /// World-space triangle primitives of this mesh under `xf` (see
     /// [`mesh_triangles`] for the checks and errors).
     pub fn triangles(&self, xf: &Transform) -> Result<Vec<Primitive>, GeometryError> {
-        mesh_triangles(&self.positions, &self.indices, self.normals.as_deref(), xf)
+        mesh_triangles_with_uvs(
+            &self.positions,
+            &self.indices,
+            self.normals.as_deref(),
+            self.uvs.as_deref(),
+            xf,
+        )
     }
 }
 
@@ -80,9 +91,12 @@ fn read_obj<R: BufRead>(reader: &mut R, path: &Path) -> Result<ObjMesh, Geometry
         positions: Vec::new(),
         indices: Vec::new(),
         normals: None,
+        uvs: None,
     };
     let mut normals = Vec::new();
     let mut any_normals = false;
+    let mut uvs = Vec::new();
+    let mut any_uvs = false;
     for model in &models {
         let m = &model.mesh;
         let base = u32::try_from(mesh.positions.len()).map_err(|_| GeometryError::MeshTooLarge)?;
@@ -109,6 +123,12 @@ fn read_obj<R: BufRead>(reader: &mut R, path: &Path) -> Result<ObjMesh, Geometry
         } else {
             normals.extend(std::iter::repeat_n(Vec3::ZERO, count));
         }
+        if m.texcoords.len() == 2 * count && count > 0 {
+            any_uvs = true;
+            uvs.extend(m.texcoords.chunks_exact(2).map(|c| Vec2::new(c[0], c[1])));
+        } else {
+            uvs.extend(std::iter::repeat_n(Vec2::NAN, count));
+        }
     }
     if mesh.indices.len() < 3 {
         return Err(GeometryError::ObjEmpty {
@@ -117,6 +137,9 @@ fn read_obj<R: BufRead>(reader: &mut R, path: &Path) -> Result<ObjMesh, Geometry
     }
     if any_normals {
         mesh.normals = Some(normals);
+    }
+    if any_uvs {
+        mesh.uvs = Some(uvs);
     }
     Ok(mesh)
 }

@@ -5,20 +5,21 @@
 //! The header declares elements, each with scalar properties
 //! (`property float x`) or lists (`property list uchar int vertex_indices`),
 //! and the body holds every element's rows in header order. newton reads the
-//! `vertex` element's `x`, `y`, `z` and, if all three are present, `nx`, `ny`,
-//! `nz`; the `face` element's `vertex_indices` (or `vertex_index`) list,
-//! fan-triangulating polygons as the OBJ reader does. Other elements and
-//! properties (colours, texture coordinates, edges) are read past and
-//! ignored. Faces are counter-clockwise seen from the front, as in OBJ.
+//! `vertex` element's `x`, `y`, `z`, if all three are present `nx`, `ny`,
+//! `nz`, and texture coordinates `u`, `v` (or `s`, `t`; `texture_u`,
+//! `texture_v`; `texture_s`, `texture_t`); the `face` element's
+//! `vertex_indices` (or `vertex_index`) list, fan-triangulating polygons as
+//! the OBJ reader does. Other elements and properties (colours, edges) are
+//! read past and ignored. Faces are counter-clockwise seen from the front, as in OBJ.
 //!
 //! Every malformed or truncated file is an error naming the file and, for
 //! ASCII, the line, or for binary the element row where it went wrong.
 
 use std::path::Path;
 
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
-use super::{mesh_triangles, GeometryError, Primitive, Transform};
+use super::{mesh_triangles_with_uvs, GeometryError, Primitive, Transform};
 
 /// An indexed triangle mesh read from a PLY file.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,12 +31,22 @@ pub struct PlyMesh {
     pub indices: Vec<u32>,
     /// One normal per vertex, if the file has `nx`, `ny` and `nz`.
     pub normals: Option<Vec<Vec3>>,
+    /// One texture coordinate pair per vertex, if the file has `u` and `v`
+    /// (or `s` and `t`, `texture_u` and `texture_v`, `texture_s` and
+    /// `texture_t`: the names in use).
+    pub uvs: Option<Vec<Vec2>>,
 }
 
 impl PlyMesh {
-    /// World-space triangles under `xf` (see [`mesh_triangles`]).
+    /// World-space triangles under `xf` (see [`mesh_triangles_with_uvs`]).
     pub fn triangles(&self, xf: &Transform) -> Result<Vec<Primitive>, GeometryError> {
-        mesh_triangles(&self.positions, &self.indices, self.normals.as_deref(), xf)
+        mesh_triangles_with_uvs(
+            &self.positions,
+            &self.indices,
+            self.normals.as_deref(),
+            self.uvs.as_deref(),
+            xf,
+        )
     }
 }
 
@@ -134,6 +145,7 @@ pub fn parse_ply(bytes: &[u8], path: &Path) -> Result<PlyMesh, GeometryError> {
         positions: Vec::new(),
         indices: Vec::new(),
         normals: None,
+        uvs: None,
     };
     for element in &elements {
         match element.name.as_str() {
@@ -381,6 +393,14 @@ fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Resu
         (Some(a), Some(b), Some(c)) => Some([a, b, c]),
         _ => None,
     };
+    let uv = [
+        ("u", "v"),
+        ("s", "t"),
+        ("texture_u", "texture_v"),
+        ("texture_s", "texture_t"),
+    ]
+    .iter()
+    .find_map(|(u, v)| find(u).zip(find(v)));
     if u32::try_from(element.count).is_err() {
         return Err(format!(
             "{} vertices are more than a u32 index can address",
@@ -389,6 +409,7 @@ fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Resu
     }
     mesh.positions.reserve(element.count.min(1 << 26));
     let mut normals = Vec::new();
+    let mut uvs = Vec::new();
     let mut values = vec![0.0f64; element.properties.len()];
     for row in 0..element.count {
         for (k, p) in element.properties.iter().enumerate() {
@@ -416,9 +437,15 @@ fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Resu
                 values[c] as f32,
             ));
         }
+        if let Some((u, v)) = uv {
+            uvs.push(Vec2::new(values[u] as f32, values[v] as f32));
+        }
     }
     if normal.is_some() {
         mesh.normals = Some(normals);
+    }
+    if uv.is_some() {
+        mesh.uvs = Some(uvs);
     }
     Ok(())
 }

@@ -33,7 +33,7 @@ pub struct Hit {
     /// | sphere     | `(φ / 2π, θ / π)` in object space, θ from +y         |
     /// | box        | the hit face's other two object axes, in `[0, 1]`    |
     /// | lens       | `(φ / 2π, r / a)` about the object z axis            |
-    /// | triangle   | barycentrics `(b1, b2)`, the weights of `v1` and `v2` |
+    /// | triangle   | the vertices' texture coordinates, interpolated; without them the barycentrics `(b1, b2)`, the weights of `v1` and `v2` |
     /// | plane      | coordinates in its tangent frame, metres             |
     pub uv: Vec2,
     /// Index of the primitive in the list given to [`super::Accel::new`].

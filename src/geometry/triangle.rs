@@ -25,6 +25,8 @@ pub struct Triangle {
     p: [Vec3; 3],
     n_geom: Vec3,
     normals: Option<[Vec3; 3]>,
+    /// Texture coordinates of the three vertices, from a mesh file.
+    uvs: Option<[Vec2; 3]>,
 }
 
 impl Triangle {
@@ -69,7 +71,18 @@ impl Triangle {
             p,
             n_geom: cross / len,
             normals,
+            uvs: None,
         })
+    }
+
+    /// The same triangle with texture coordinates at its vertices, which its
+    /// hits interpolate into [`Hit::uv`]; non-finite ones are dropped (the
+    /// hits then report barycentrics).
+    pub fn with_uvs(self, uvs: [Vec2; 3]) -> Triangle {
+        Triangle {
+            uvs: uvs.iter().all(|t| t.is_finite()).then_some(uvs),
+            ..self
+        }
     }
 
     /// World-space vertices `[v0, v1, v2]`, metres.
@@ -144,7 +157,8 @@ impl Triangle {
 
     /// The intersection with `t` in `(t_min, t_max)`, from either side. The
     /// geometric normal is the front-face normal whichever side is hit;
-    /// `uv = (b1, b2)`, the barycentric weights of `v1` and `v2`.
+    /// `uv` is the vertices' texture coordinates interpolated, or without
+    /// them `(b1, b2)`, the barycentric weights of `v1` and `v2`.
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         let (t, b) = self.solve(ray, t_min, t_max)?;
         let p = b[0] * self.p[0] + b[1] * self.p[1] + b[2] * self.p[2];
@@ -167,7 +181,10 @@ impl Triangle {
             p,
             n_geom: self.n_geom,
             n_shading,
-            uv: Vec2::new(b[1], b[2]),
+            uv: match self.uvs {
+                Some(t) => b[0] * t[0] + b[1] * t[1] + b[2] * t[2],
+                None => Vec2::new(b[1], b[2]),
+            },
             prim: 0,
         })
     }
@@ -192,6 +209,28 @@ mod tests {
     fn xy_triangle() -> Triangle {
         // Counter-clockwise seen from +z
         Triangle::new([Vec3::ZERO, Vec3::X, Vec3::Y], None, &Transform::IDENTITY).unwrap()
+    }
+
+    #[test]
+    fn texture_coordinates_are_interpolated() {
+        let t = [
+            Vec2::new(0.5, 0.5),
+            Vec2::new(2.5, 0.5),
+            Vec2::new(0.5, -1.5),
+        ];
+        let tri = xy_triangle().with_uvs(t);
+        let ray = Ray::new(Vec3::new(0.2, 0.3, 2.0), -Vec3::Z);
+        let hit = tri.intersect(&ray, 0.0, INF).unwrap();
+        // b = (0.5, 0.2, 0.3): 0.5 t0 + 0.2 t1 + 0.3 t2
+        assert!(
+            (hit.uv - Vec2::new(0.9, -0.1)).length() < 1e-6,
+            "{}",
+            hit.uv
+        );
+        // Non-finite coordinates are dropped: barycentrics again
+        let plain = xy_triangle().with_uvs([Vec2::NAN, Vec2::ZERO, Vec2::ONE]);
+        let hit = plain.intersect(&ray, 0.0, INF).unwrap();
+        assert!((hit.uv - Vec2::new(0.2, 0.3)).length() < 1e-6);
     }
 
     #[test]

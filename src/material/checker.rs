@@ -4,7 +4,9 @@
 //! `CheckerboardTexture`, §10.5.1, without its antialiasing).
 //!
 //! (u, v) are metres along the plane for planes, the face coordinates in [0, 1]
-//! for boxes, (φ/2π, θ/π) for spheres and the barycentrics for triangles.
+//! for boxes, (φ/2π, θ/π) for spheres, and for triangles the mesh's texture
+//! coordinates where the mesh has them (OBJ `vt`, PLY `u`/`v`, inline `uvs`),
+//! else the barycentrics.
 //!
 //! | key           | type     | default | unit                        |
 //! |---------------|----------|---------|-----------------------------|

@@ -827,6 +827,7 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
             positions,
             indices,
             normals,
+            uvs,
         } => {
             let p = positions
                 .iter()
@@ -847,7 +848,20 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
                         .collect::<Result<Vec<_>>>()?,
                 ),
             };
-            geometry::mesh_triangles(&p, &idx, n.as_deref(), xf).map_err(err)?
+            let t = match uvs {
+                None => None,
+                Some(ts) => Some(
+                    ts.iter()
+                        .enumerate()
+                        .map(|(k, [u, v])| {
+                            let at = path.key("uvs").index(k);
+                            Ok(glam::Vec2::new(finite(*u, &at)?, finite(*v, &at)?))
+                        })
+                        .collect::<Result<Vec<_>>>()?,
+                ),
+            };
+            geometry::mesh_triangles_with_uvs(&p, &idx, n.as_deref(), t.as_deref(), xf)
+                .map_err(err)?
         }
         ShapeDef::Obj { path: file } => {
             let full = ctx.base_dir.join(file);

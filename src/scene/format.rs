@@ -843,6 +843,8 @@ pub enum ShapeDef {
         indices: Vec<i64>,
         /// Optional per-vertex shading normals.
         normals: Option<Vec<Vec3Def>>,
+        /// Optional per-vertex texture coordinates (u, v).
+        uvs: Option<Vec<[f64; 2]>>,
     },
     /// A Wavefront OBJ file (relative to the scene file).
     Obj {
