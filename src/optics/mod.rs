@@ -8,8 +8,10 @@ pub mod beer;
 pub mod complex;
 pub mod dispersion;
 pub mod fresnel;
+pub mod gradient;
 pub mod reflect;
 pub mod refract;
+pub mod schwarzschild;
 pub mod thin_film;
 
 pub use beer::beer_transmittance;
