@@ -3,6 +3,7 @@
 
 pub mod camera_path;
 pub mod caustics;
+pub mod curved;
 pub mod media;
 pub mod path;
 pub mod render;

@@ -195,9 +195,20 @@ pub fn radiance(
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
-    let ray = &branch.ray;
     sampler.rays += 1;
-    let Some(hit) = scene.accel.intersect(ray, 0.0, f32::INFINITY) else {
+    // Through an atmosphere the ray curves; `ray` is then the straight
+    // piece that meets the hit, or the one it leaves the air along
+    let (ray, hit) = match &scene.atmosphere {
+        Some(air) if branch.media.top().is_none() => {
+            super::curved::intersect(scene, air, &branch.ray)
+        }
+        _ => (
+            branch.ray,
+            scene.accel.intersect(&branch.ray, 0.0, f32::INFINITY),
+        ),
+    };
+    let ray = &ray;
+    let Some(hit) = hit else {
         // Leaving the scene inside an absorbing medium, nothing arrives.
         let sigma = medium_sigma_a(scene, branch.media.top(), wl);
         return scene.background.eval(ray.dir, wl) * beer_transmittance(sigma, f32::INFINITY);

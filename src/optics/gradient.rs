@@ -43,11 +43,15 @@ pub enum IndexProfile {
         /// d(n²)/dy, m⁻¹.
         k: f64,
     },
-    /// n(y) = 1 + (n0 − 1) exp(−(y − y0)/H): an exponential atmosphere of
-    /// scale height H.
+    /// n(y) = n∞ + Δn exp(−(y − y0)/H): an exponential layer of scale
+    /// height H on top of an index n∞. Δn > 0 is an atmosphere (n∞ = 1,
+    /// H ≈ 8 km) or cold air over the sea (a superior mirage); Δn < 0 is
+    /// hot air over a road (an inferior mirage).
     Exponential {
-        /// Index at `y0`.
-        n0: f64,
+        /// Index far above the layer.
+        n_inf: f64,
+        /// Excess of the index at `y0` over `n_inf`.
+        delta: f64,
         /// Reference height, m.
         y0: f64,
         /// Scale height H, m.
@@ -62,10 +66,11 @@ impl IndexProfile {
             IndexProfile::Linear { n0, y0, gradient } => n0 + gradient * (y - y0),
             IndexProfile::LinearSquared { n0, y0, k } => (n0 * n0 + k * (y - y0)).sqrt(),
             IndexProfile::Exponential {
-                n0,
+                n_inf,
+                delta,
                 y0,
                 scale_height,
-            } => 1.0 + (n0 - 1.0) * (-(y - y0) / scale_height).exp(),
+            } => n_inf + delta * (-(y - y0) / scale_height).exp(),
         }
     }
 
@@ -75,10 +80,68 @@ impl IndexProfile {
             IndexProfile::Linear { gradient, .. } => gradient,
             IndexProfile::LinearSquared { k, .. } => 0.5 * k / self.n(y),
             IndexProfile::Exponential {
-                n0,
+                delta,
                 y0,
                 scale_height,
-            } => -(n0 - 1.0) / scale_height * (-(y - y0) / scale_height).exp(),
+                ..
+            } => -delta / scale_height * (-(y - y0) / scale_height).exp(),
+        }
+    }
+}
+
+/// How a scene's curved rays are integrated.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Curve {
+    /// [`trace_adaptive`] with this tolerance, m.
+    Adaptive {
+        /// Largest local position error per step, m.
+        tolerance: f64,
+    },
+    /// [`trace_layered`] with layers this thick, m.
+    Layered {
+        /// Layer thickness, m.
+        layer: f64,
+    },
+}
+
+/// A scene's atmosphere: the index profile of the air around the objects
+/// and how rays through it are followed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Atmosphere {
+    /// n(y).
+    pub profile: IndexProfile,
+    /// The integrator.
+    pub curve: Curve,
+    /// Above this height, going up, rays go straight (the index is taken
+    /// as constant there), m.
+    pub top: f64,
+    /// Rays go straight after this much curved path, m.
+    pub max_length: f64,
+}
+
+impl Atmosphere {
+    /// Follows the ray from `start`, calling `visit(from, to)` for every
+    /// straight piece, until `visit` returns `false`, the ray climbs above
+    /// [`Atmosphere::top`], or it has gone [`Atmosphere::max_length`].
+    /// Returns the last state, from which the ray continues straight.
+    pub fn trace(
+        &self,
+        start: RayState,
+        mut visit: impl FnMut(&RayState, &RayState) -> bool,
+    ) -> RayState {
+        let top = self.top;
+        let mut go_on =
+            |a: &RayState, b: &RayState| visit(a, b) && !(b.p.y > top && b.dir.y >= 0.0);
+        if start.p.y > top && start.dir.y >= 0.0 {
+            return start;
+        }
+        match self.curve {
+            Curve::Adaptive { tolerance } => {
+                trace_adaptive(&self.profile, start, self.max_length, tolerance, &mut go_on).0
+            }
+            Curve::Layered { layer } => {
+                trace_layered(&self.profile, start, self.max_length, layer, &mut go_on)
+            }
         }
     }
 }
@@ -374,7 +437,8 @@ mod tests {
         // against a run at 1e-12 m per step (measured: 5e-4, 1e-5, 2e-8,
         // 1e-9 m at the four tolerances)
         let profile = IndexProfile::Exponential {
-            n0: 1.000_29,
+            n_inf: 1.0,
+            delta: 2.9e-4,
             y0: 0.0,
             scale_height: 1.5,
         };

@@ -34,6 +34,11 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
     let settings = render_settings(&file.render, ctx, &root.key("render"))?;
     let camera = camera(&file.camera, &root.key("camera"))?;
     let background = background(&file.background, ctx, &root.key("background"))?;
+    let atmosphere = file
+        .atmosphere
+        .as_ref()
+        .map(|a| atmosphere(a, &settings, &root.key("atmosphere")))
+        .transpose()?;
 
     // Materials, in name order; objects refer to them by index.
     let mut materials = Vec::with_capacity(file.materials.len());
@@ -180,6 +185,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         lights,
         light_primitives,
         background,
+        atmosphere,
         warnings,
     })
 }
@@ -583,6 +589,122 @@ fn opt_spectrum(
         Some(d) => spectrum(d, role, ctx, path),
         None => spectrum(&SpectrumDef::Number(default), role, ctx, path),
     }
+}
+
+/// `[atmosphere]`: the profile's numbers checked, the defaults filled in.
+fn atmosphere(
+    a: &AtmosphereDef,
+    settings: &RenderSettings,
+    path: &KeyPath,
+) -> Result<crate::optics::gradient::Atmosphere> {
+    use crate::optics::gradient::{Atmosphere, Curve, IndexProfile};
+    if settings.integrator != Integrator::Whitted || settings.caustics.is_some() {
+        return Err(BuildError::new(
+            path,
+            "curved rays are followed by the Whitted tree only: an [atmosphere] needs \
+             integrator = \"whitted\" and [render.caustics] off",
+        ));
+    }
+    let num = |v: f64, key: &str| -> Result<f64> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(BuildError::new(
+                &path.key("profile").key(key),
+                format!("must be a finite number, got {v}"),
+            ))
+        }
+    };
+    let positive = |v: Option<f64>, default: f64, key: &str| -> Result<f64> {
+        let v = v.unwrap_or(default);
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(BuildError::new(
+                &path.key(key),
+                format!("must be a finite number > 0, got {v}"),
+            ))
+        }
+    };
+    let profile = match &a.profile {
+        ProfileDef::Linear {
+            n0,
+            y0_m,
+            gradient_per_m,
+        } => IndexProfile::Linear {
+            n0: num(*n0, "n0")?,
+            y0: num(y0_m.unwrap_or(0.0), "y0_m")?,
+            gradient: num(*gradient_per_m, "gradient_per_m")?,
+        },
+        ProfileDef::LinearSquared { n0, y0_m, k_per_m } => IndexProfile::LinearSquared {
+            n0: num(*n0, "n0")?,
+            y0: num(y0_m.unwrap_or(0.0), "y0_m")?,
+            k: num(*k_per_m, "k_per_m")?,
+        },
+        ProfileDef::Exponential {
+            n_inf,
+            delta,
+            y0_m,
+            scale_height_m,
+        } => IndexProfile::Exponential {
+            n_inf: num(*n_inf, "n_inf")?,
+            delta: num(*delta, "delta")?,
+            y0: num(y0_m.unwrap_or(0.0), "y0_m")?,
+            scale_height: {
+                let h = num(*scale_height_m, "scale_height_m")?;
+                if h <= 0.0 {
+                    return Err(BuildError::new(
+                        &path.key("profile").key("scale_height_m"),
+                        format!("must be > 0, got {h}"),
+                    ));
+                }
+                h
+            },
+        },
+    };
+    let top = positive(a.top_m, 100.0, "top_m")?;
+    // The index must be a refractive index (≥ 1 - a little: n < 1 only
+    // in plasmas) from the ground to the top
+    for k in 0..=100 {
+        let y = top * k as f64 / 100.0;
+        let n = profile.n(y);
+        if !(n.is_finite() && (0.5..=3.0).contains(&n)) {
+            return Err(BuildError::new(
+                &path.key("profile"),
+                format!("gives n = {n} at height {y} m; an atmosphere's index must lie in [0.5, 3] from 0 m to top_m"),
+            ));
+        }
+    }
+    let curve = match a.curve.unwrap_or(CurveDef::Adaptive) {
+        CurveDef::Adaptive => {
+            if a.layer_m.is_some() {
+                return Err(BuildError::new(
+                    &path.key("layer_m"),
+                    "is for curve = \"layered\"; the adaptive curve takes tolerance_m",
+                ));
+            }
+            Curve::Adaptive {
+                tolerance: positive(a.tolerance_m, 1e-5, "tolerance_m")?,
+            }
+        }
+        CurveDef::Layered => {
+            if a.tolerance_m.is_some() {
+                return Err(BuildError::new(
+                    &path.key("tolerance_m"),
+                    "is for curve = \"adaptive\"; the layered curve takes layer_m",
+                ));
+            }
+            Curve::Layered {
+                layer: positive(a.layer_m, 0.01, "layer_m")?,
+            }
+        }
+    };
+    Ok(Atmosphere {
+        profile,
+        curve,
+        top,
+        max_length: positive(a.max_length_m, 10_000.0, "max_length_m")?,
+    })
 }
 
 fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result<Background> {

@@ -29,6 +29,8 @@ pub struct SceneFile {
     /// `[materials.<name>]`: named materials, referenced by objects.
     #[serde(default)]
     pub materials: BTreeMap<String, MaterialDef>,
+    /// `[atmosphere]`: air of varying index around the objects (curved rays).
+    pub atmosphere: Option<AtmosphereDef>,
     /// `[shapes.<name>]`: named shapes, built once and placed by objects
     /// with `shape = { type = "instance", of = "<name>" }`.
     #[serde(default)]
@@ -363,6 +365,70 @@ pub enum CameraDef {
         /// Height of the view, m.
         height_m: f64,
     },
+}
+
+/// `[atmosphere]`: the index of the air around the objects varies with
+/// height, and rays outside objects follow the ray equation.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AtmosphereDef {
+    /// n(y).
+    pub profile: ProfileDef,
+    /// `"adaptive"` (the default) or `"layered"`.
+    pub curve: Option<CurveDef>,
+    /// Adaptive: largest local position error per step, m.
+    pub tolerance_m: Option<f64>,
+    /// Layered: thickness of a layer, m.
+    pub layer_m: Option<f64>,
+    /// Above this height (going up) rays go straight, m.
+    pub top_m: Option<f64>,
+    /// Rays go straight after this much curved path, m.
+    pub max_length_m: Option<f64>,
+}
+
+/// `profile = { type = ... }`: n as a function of the height y.
+#[derive(Debug, Deserialize)]
+#[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ProfileDef {
+    /// n = n0 + gradient_per_m (y − y0_m).
+    Linear {
+        /// Index at `y0_m`.
+        n0: f64,
+        /// Reference height, m.
+        y0_m: Option<f64>,
+        /// dn/dy, 1/m.
+        gradient_per_m: f64,
+    },
+    /// n² = n0² + k_per_m (y − y0_m).
+    LinearSquared {
+        /// Index at `y0_m`.
+        n0: f64,
+        /// Reference height, m.
+        y0_m: Option<f64>,
+        /// d(n²)/dy, 1/m.
+        k_per_m: f64,
+    },
+    /// n = n_inf + delta · exp(−(y − y0_m)/scale_height_m).
+    Exponential {
+        /// Index far above the layer.
+        n_inf: f64,
+        /// Excess index at `y0_m` (negative over a hot road).
+        delta: f64,
+        /// Reference height, m.
+        y0_m: Option<f64>,
+        /// Scale height, m.
+        scale_height_m: f64,
+    },
+}
+
+/// How curved rays are integrated.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum CurveDef {
+    /// The ray equation by Dormand–Prince 5(4) with error control.
+    Adaptive,
+    /// Horizontal layers of constant index, Snell's law at each boundary.
+    Layered,
 }
 
 /// `[background]`: a constant spectrum, or a simple sky.

@@ -208,6 +208,9 @@ pub struct Scene {
     pub light_primitives: Vec<Option<u32>>,
     /// What escaping rays see.
     pub background: Background,
+    /// Air of varying index around the objects, if the scene has one: rays
+    /// outside objects follow curves through it.
+    pub atmosphere: Option<crate::optics::gradient::Atmosphere>,
     /// Things the user should know that do not stop the render, one per
     /// material at most (e.g. an index formula used outside its published
     /// validity range); the command line prints them.
