@@ -38,10 +38,13 @@ enum Command {
         /// The scene file (TOML).
         scene: PathBuf,
     },
-    /// Render the benchmark scenes (default, whitted-1980, soap-bubbles) at a
-    /// fixed size and report Msamples/s, then the colour noise of the split
-    /// and terminate dispersion modes, then photons/s and the time to a given
-    /// error of the caustic in prism-rainbow.
+    /// Render the benchmark scenes (default, whitted-1980, soap-bubbles,
+    /// glass-and-copper with the path tracer, mirage-road with and without
+    /// curved rays) at a fixed size and report Msamples/s, then the colour
+    /// noise of the split and terminate dispersion modes, then photons/s and
+    /// the time to a given error of the caustic in prism-rainbow, then BVH
+    /// build and render times of meshes of 10³ to 10⁶ triangles and of 100
+    /// instances of one.
     Bench(BenchArgs),
     /// Read spectral OpenEXR files (Fichet et al. 2021 layout).
     #[command(subcommand)]
@@ -457,6 +460,17 @@ fn run_bench(args: BenchArgs) -> Result<(), Failure> {
     let (name, source) = scene::PATH_BENCH_SCENE;
     let path = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
     bench_scene(&args, name, path)?;
+    // Curved rays cost more: the same view with and without its atmosphere
+    let (name, source) = scene::CURVED_BENCH_SCENE;
+    let curved = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
+    let mut straight = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
+    straight.atmosphere = None;
+    bench_scene(&args, name, curved)?;
+    bench_scene(
+        &args,
+        "mirage-road without its atmosphere (straight rays)",
+        straight,
+    )?;
     bench_dispersion(&args)?;
     bench_caustics(&args)?;
     bench_mesh_scaling(&args)

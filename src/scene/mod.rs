@@ -54,6 +54,12 @@ pub const PATH_BENCH_SCENE: (&str, &str) = (
     include_str!("../../scenes/glass-and-copper.toml"),
 );
 
+/// The scene `newton bench` measures curved rays on.
+pub const CURVED_BENCH_SCENE: (&str, &str) = (
+    "mirage-road (curved rays)",
+    include_str!("../../scenes/mirage-road.toml"),
+);
+
 /// The scene `newton bench` measures photon mapping on.
 pub const CAUSTIC_BENCH_SCENE: (&str, &str) = (
     "prism-rainbow",
