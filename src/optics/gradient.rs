@@ -57,6 +57,21 @@ pub enum IndexProfile {
         /// Scale height H, m.
         scale_height: f64,
     },
+    /// A temperature inversion: n = n_above + (n_below − n_above) ·
+    /// (1 − tanh((y − height)/w))/2, cold dense air below a warm layer at
+    /// `height`, the change spread over about ±w. Rays that meet the layer
+    /// at less than the critical angle (cos θ_c = n_above/n_below) are bent
+    /// back down: the duct of a superior mirage (Fata Morgana).
+    Inversion {
+        /// Index well below the layer.
+        n_below: f64,
+        /// Index well above it.
+        n_above: f64,
+        /// Height of the layer's middle, m.
+        height: f64,
+        /// Half-thickness w of the layer, m.
+        width: f64,
+    },
 }
 
 impl IndexProfile {
@@ -71,6 +86,12 @@ impl IndexProfile {
                 y0,
                 scale_height,
             } => n_inf + delta * (-(y - y0) / scale_height).exp(),
+            IndexProfile::Inversion {
+                n_below,
+                n_above,
+                height,
+                width,
+            } => n_above + (n_below - n_above) * 0.5 * (1.0 - ((y - height) / width).tanh()),
         }
     }
 
@@ -85,6 +106,16 @@ impl IndexProfile {
                 scale_height,
                 ..
             } => -delta / scale_height * (-(y - y0) / scale_height).exp(),
+            IndexProfile::Inversion {
+                n_below,
+                n_above,
+                height,
+                width,
+            } => {
+                // d/dy tanh(x) = sech²(x) = 1 − tanh²(x)
+                let t = ((y - height) / width).tanh();
+                -(n_below - n_above) * 0.5 * (1.0 - t * t) / width
+            }
         }
     }
 }
@@ -453,6 +484,69 @@ mod tests {
             assert!(w[1] < w[0], "{errors:?}");
         }
         assert!(errors[3] < 1e-6, "{errors:?}");
+    }
+
+    #[test]
+    fn dn_dy_is_the_derivative_of_n() {
+        let profiles = [
+            IndexProfile::Linear {
+                n0: 1.0003,
+                y0: 1.0,
+                gradient: -4e-6,
+            },
+            IndexProfile::LinearSquared {
+                n0: 1.0003,
+                y0: 0.0,
+                k: 3e-5,
+            },
+            IndexProfile::Exponential {
+                n_inf: 1.0,
+                delta: 2.9e-4,
+                y0: 0.0,
+                scale_height: 8000.0,
+            },
+            IndexProfile::Inversion {
+                n_below: 1.00029,
+                n_above: 1.00028,
+                height: 30.0,
+                width: 3.0,
+            },
+        ];
+        for p in &profiles {
+            for y in [0.0, 1.0, 25.0, 30.0, 33.0, 500.0] {
+                let h = 1e-3;
+                let numeric = (p.n(y + h) - p.n(y - h)) / (2.0 * h);
+                assert!(
+                    (p.dn_dy(y) - numeric).abs() < 1e-12,
+                    "{p:?} at {y}: {}",
+                    p.dn_dy(y)
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn an_inversion_layer_ducts_rays_under_its_critical_angle() {
+        // Cold air below 30 m, warmer above (Δn = 1e-5, about 11 K): a ray
+        // from 2 m climbing at less than θ_c, cos θ_c = n_above/n(2 m),
+        // turns under the layer and comes back down; a steeper one escapes
+        let profile = IndexProfile::Inversion {
+            n_below: 1.000_29,
+            n_above: 1.000_28,
+            height: 30.0,
+            width: 3.0,
+        };
+        let critical = (1.000_28 / profile.n(2.0)).acos().to_degrees();
+        for (factor, ducted) in [(0.9, true), (0.98, true), (1.02, false), (1.2, false)] {
+            let mut start = launch(critical * factor);
+            start.p.y = 2.0;
+            let (end, _) = trace_adaptive(&profile, start, 40_000.0, 1e-6, |_, to| to.p.y > 0.0);
+            if ducted {
+                assert!(end.p.y <= 0.0 && end.dir.y < 0.0, "{factor}: {end:?}");
+            } else {
+                assert!(end.p.y > 40.0 && end.dir.y > 0.0, "{factor}: {end:?}");
+            }
+        }
     }
 
     #[test]

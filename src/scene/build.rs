@@ -661,6 +661,26 @@ fn atmosphere(
                 h
             },
         },
+        ProfileDef::Inversion {
+            n_below,
+            n_above,
+            height_m,
+            width_m,
+        } => IndexProfile::Inversion {
+            n_below: num(*n_below, "n_below")?,
+            n_above: num(*n_above, "n_above")?,
+            height: num(*height_m, "height_m")?,
+            width: {
+                let w = num(*width_m, "width_m")?;
+                if w <= 0.0 {
+                    return Err(BuildError::new(
+                        &path.key("profile").key("width_m"),
+                        format!("must be > 0, got {w}"),
+                    ));
+                }
+                w
+            },
+        },
     };
     let top = positive(a.top_m, 100.0, "top_m")?;
     // The index must be a refractive index (≥ 1 - a little: n < 1 only

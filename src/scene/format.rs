@@ -419,6 +419,18 @@ pub enum ProfileDef {
         /// Scale height, m.
         scale_height_m: f64,
     },
+    /// A temperature inversion: n_below under a layer at `height_m`, n_above
+    /// over it, a tanh step of half-width `width_m`.
+    Inversion {
+        /// Index well below the layer.
+        n_below: f64,
+        /// Index well above it.
+        n_above: f64,
+        /// Height of the layer, m.
+        height_m: f64,
+        /// Half-thickness of the layer, m.
+        width_m: f64,
+    },
 }
 
 /// How curved rays are integrated.
