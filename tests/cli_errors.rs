@@ -996,3 +996,20 @@ fn a_plane_cannot_be_a_named_shape() {
         &["a plane cannot be a named shape", "place it as an object"],
     );
 }
+
+#[test]
+fn an_atmosphere_layer_needs_a_positive_thickness() {
+    let dir = TestDir::new("atmosphere-scale");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"exponential\", n_inf = 1.0, delta = 1e-5, scale_height_m = 0.0 }",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:79",
+        "atmosphere.profile.scale_height_m",
+        &["must be > 0, got 0"],
+    );
+}

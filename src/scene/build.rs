@@ -615,6 +615,18 @@ fn atmosphere(
             ))
         }
     };
+    // A profile's length: finite and > 0
+    let length = |v: f64, key: &str| -> Result<f64> {
+        let v = num(v, key)?;
+        if v > 0.0 {
+            Ok(v)
+        } else {
+            Err(BuildError::new(
+                &path.key("profile").key(key),
+                format!("must be > 0, got {v}"),
+            ))
+        }
+    };
     let positive = |v: Option<f64>, default: f64, key: &str| -> Result<f64> {
         let v = v.unwrap_or(default);
         if v.is_finite() && v > 0.0 {
@@ -650,16 +662,7 @@ fn atmosphere(
             n_inf: num(*n_inf, "n_inf")?,
             delta: num(*delta, "delta")?,
             y0: num(y0_m.unwrap_or(0.0), "y0_m")?,
-            scale_height: {
-                let h = num(*scale_height_m, "scale_height_m")?;
-                if h <= 0.0 {
-                    return Err(BuildError::new(
-                        &path.key("profile").key("scale_height_m"),
-                        format!("must be > 0, got {h}"),
-                    ));
-                }
-                h
-            },
+            scale_height: length(*scale_height_m, "scale_height_m")?,
         },
         ProfileDef::Inversion {
             n_below,
@@ -670,16 +673,7 @@ fn atmosphere(
             n_below: num(*n_below, "n_below")?,
             n_above: num(*n_above, "n_above")?,
             height: num(*height_m, "height_m")?,
-            width: {
-                let w = num(*width_m, "width_m")?;
-                if w <= 0.0 {
-                    return Err(BuildError::new(
-                        &path.key("profile").key("width_m"),
-                        format!("must be > 0, got {w}"),
-                    ));
-                }
-                w
-            },
+            width: length(*width_m, "width_m")?,
         },
     };
     let top = positive(a.top_m, 100.0, "top_m")?;
