@@ -1013,3 +1013,20 @@ fn an_atmosphere_layer_needs_a_positive_thickness() {
         &["must be > 0, got 0"],
     );
 }
+
+#[test]
+fn an_atmosphere_table_needs_increasing_heights() {
+    let dir = TestDir::new("atmosphere-table");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"tabulated\", heights_m = [0.0, 10.0, 5.0], n = [1.0003, 1.0002, 1.0001] }",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:57",
+        "atmosphere.profile.heights_m[2]",
+        &["strictly increasing", "5 after 10"],
+    );
+}

@@ -72,6 +72,26 @@ pub enum IndexProfile {
         /// Half-thickness w of the layer, m.
         width: f64,
     },
+    /// n(h) from a table (a sounding), linear between the points and
+    /// constant beyond the first and last.
+    Tabulated {
+        /// Heights, m, strictly increasing (at least two).
+        heights: Vec<f64>,
+        /// n at each height.
+        values: Vec<f64>,
+    },
+}
+
+/// The table interval [h_i, h_{i+1}] that holds `y` (clamped to the ends)
+/// and the fraction of the way through it.
+fn table_at(heights: &[f64], y: f64) -> (usize, f64) {
+    let last = heights.len() - 2;
+    let i = heights
+        .partition_point(|&h| h <= y)
+        .saturating_sub(1)
+        .min(last);
+    let f = ((y - heights[i]) / (heights[i + 1] - heights[i])).clamp(0.0, 1.0);
+    (i, f)
 }
 
 impl IndexProfile {
@@ -92,6 +112,13 @@ impl IndexProfile {
                 height,
                 width,
             } => n_above + (n_below - n_above) * 0.5 * (1.0 - ((y - height) / width).tanh()),
+            IndexProfile::Tabulated {
+                ref heights,
+                ref values,
+            } => {
+                let (i, f) = table_at(heights, y);
+                values[i] + f * (values[i + 1] - values[i])
+            }
         }
     }
 
@@ -115,6 +142,16 @@ impl IndexProfile {
                 // d/dy tanh(x) = sech²(x) = 1 − tanh²(x)
                 let t = ((y - height) / width).tanh();
                 -(n_below - n_above) * 0.5 * (1.0 - t * t) / width
+            }
+            IndexProfile::Tabulated {
+                ref heights,
+                ref values,
+            } => {
+                if y < heights[0] || y > heights[heights.len() - 1] {
+                    return 0.0;
+                }
+                let (i, _) = table_at(heights, y);
+                (values[i + 1] - values[i]) / (heights[i + 1] - heights[i])
             }
         }
     }
@@ -523,6 +560,34 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn a_tabulated_profile_is_linear_between_its_points() {
+        let table = IndexProfile::Tabulated {
+            heights: vec![0.0, 10.0, 30.0],
+            values: vec![1.0003, 1.0002, 1.0001],
+        };
+        assert!((table.n(5.0) - 1.00025).abs() < 1e-15);
+        assert!((table.n(20.0) - 1.00015).abs() < 1e-15);
+        // Constant beyond the ends, where n is flat
+        assert_eq!((table.n(-3.0), table.n(99.0)), (1.0003, 1.0001));
+        assert_eq!((table.dn_dy(-3.0), table.dn_dy(99.0)), (0.0, 0.0));
+        assert!((table.dn_dy(25.0) + 5e-6).abs() < 1e-18);
+        // A table of a linear profile traces the linear profile's ray
+        let linear = IndexProfile::Linear {
+            n0: 1.0003,
+            y0: 0.0,
+            gradient: -1e-5,
+        };
+        let sampled = IndexProfile::Tabulated {
+            heights: vec![-100.0, 0.0, 100.0],
+            values: vec![linear.n(-100.0), linear.n(0.0), linear.n(100.0)],
+        };
+        let start = launch(0.3);
+        let a = trace_adaptive(&linear, start, 3000.0, 1e-9, |_, _| true).0;
+        let b = trace_adaptive(&sampled, start, 3000.0, 1e-9, |_, _| true).0;
+        assert!((a.p - b.p).length() < 1e-6, "{:?} {:?}", a.p, b.p);
     }
 
     #[test]

@@ -675,6 +675,47 @@ fn atmosphere(
             height: num(*height_m, "height_m")?,
             width: length(*width_m, "width_m")?,
         },
+        ProfileDef::Tabulated { heights_m, n } => {
+            let at = |key: &str| path.key("profile").key(key);
+            if heights_m.len() < 2 || heights_m.len() != n.len() {
+                return Err(BuildError::new(
+                    &at("n"),
+                    format!(
+                        "needs one value per height and at least two: {} heights, {} values",
+                        heights_m.len(),
+                        n.len()
+                    ),
+                ));
+            }
+            for (k, pair) in heights_m.windows(2).enumerate() {
+                if !(pair[0].is_finite() && pair[1].is_finite() && pair[1] > pair[0]) {
+                    return Err(BuildError::new(
+                        &at("heights_m").index(k + 1),
+                        format!(
+                            "heights must be finite and strictly increasing: {} after {}",
+                            pair[1], pair[0]
+                        ),
+                    ));
+                }
+            }
+            IndexProfile::Tabulated {
+                heights: heights_m.clone(),
+                values: n
+                    .iter()
+                    .enumerate()
+                    .map(|(k, &v)| {
+                        if v.is_finite() {
+                            Ok(v)
+                        } else {
+                            Err(BuildError::new(
+                                &at("n").index(k),
+                                format!("must be a finite number, got {v}"),
+                            ))
+                        }
+                    })
+                    .collect::<Result<Vec<_>>>()?,
+            }
+        }
     };
     let top = positive(a.top_m, 100.0, "top_m")?;
     // The index must be a refractive index (≥ 1 - a little: n < 1 only

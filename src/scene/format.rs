@@ -431,6 +431,13 @@ pub enum ProfileDef {
         /// Half-thickness of the layer, m.
         width_m: f64,
     },
+    /// n(h) from a table, linear between its points.
+    Tabulated {
+        /// Heights, m, strictly increasing.
+        heights_m: Vec<f64>,
+        /// n at each height.
+        n: Vec<f64>,
+    },
 }
 
 /// How curved rays are integrated.
