@@ -509,7 +509,8 @@ fn resident_bytes() -> Option<u64> {
 
 /// BVH build time, render time (camera rays and one shadow ray per hit, at
 /// the bench size and 4 spp) and memory of bumpy spheres of 10³ to 10⁶
-/// triangles, then the 10⁵ one on one thread against all.
+/// triangles, then the 10⁵ one on one thread against all, then that mesh
+/// placed 100 times as instances of its one BVH.
 fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
     use glam::Vec3;
     use newton::geometry::bumpy_sphere::BumpySphere;
@@ -577,8 +578,16 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
             stats.rays as f64 / seconds / 1e6
         );
     }
-    // Instancing: the 10⁵-triangle sphere built once and placed 100 times
     let (mut scene, ..) = scene_with(100_000, args.threads)?;
+    let (one, _) = time_render(&scene, Some(1))?;
+    let (all, _) = time_render(&scene, args.threads)?;
+    println!(
+        "bench: bumpy sphere, 10⁵ triangles: 1 thread {one:.3} s, {} {all:.3} s: {:.2}× faster",
+        args.threads
+            .map_or("all cores".to_string(), |t| format!("{t} threads")),
+        one / all
+    );
+    // Instancing: the same mesh, its BVH built once, placed 100 times
     let n = scene.surfaces.len();
     let before = resident_bytes();
     let start = Instant::now();
@@ -620,17 +629,6 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
         mb(memory),
         mb(one_copy),
         mb(one_copy.map(|m| 100 * m)),
-    );
-    drop(scene);
-
-    let (scene, ..) = scene_with(100_000, args.threads)?;
-    let (one, _) = time_render(&scene, Some(1))?;
-    let (all, _) = time_render(&scene, args.threads)?;
-    println!(
-        "bench: bumpy sphere, 10⁵ triangles: 1 thread {one:.3} s, {} {all:.3} s: {:.2}× faster",
-        args.threads
-            .map_or("all cores".to_string(), |t| format!("{t} threads")),
-        one / all
     );
     Ok(())
 }

@@ -12,6 +12,37 @@ use glam::{Vec2, Vec3};
 
 use super::{GeometryError, Primitive, Transform, Triangle};
 
+/// An indexed triangle mesh in its own coordinates, as the mesh readers
+/// return it ([`super::ObjMesh`], [`super::PlyMesh`]): one normal and one
+/// texture coordinate pair per position, where the file has them.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct IndexedMesh {
+    /// Vertex positions, in the file's units (metres unless the scene
+    /// scales them).
+    pub positions: Vec<Vec3>,
+    /// Three indices into `positions` per triangle, counter-clockwise.
+    pub indices: Vec<u32>,
+    /// One shading normal per position.
+    pub normals: Option<Vec<Vec3>>,
+    /// One texture coordinate pair (u, v) per position; a non-finite pair
+    /// makes its triangles report barycentrics as their `uv`.
+    pub uvs: Option<Vec<Vec2>>,
+}
+
+impl IndexedMesh {
+    /// World-space triangle primitives of this mesh under `xf` (see
+    /// [`mesh_triangles_with_uvs`] for the checks and errors).
+    pub fn triangles(&self, xf: &Transform) -> Result<Vec<Primitive>, GeometryError> {
+        mesh_triangles_with_uvs(
+            &self.positions,
+            &self.indices,
+            self.normals.as_deref(),
+            self.uvs.as_deref(),
+            xf,
+        )
+    }
+}
+
 /// Triangles of the indexed mesh (`positions` in object space, metres; each
 /// group of three `indices` is one counter-clockwise face), mapped to world
 /// space by `xf`.

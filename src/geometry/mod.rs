@@ -50,7 +50,7 @@ pub use filter::Filter;
 pub use frame::Frame;
 pub use instance::Instance;
 pub use lens::Lens;
-pub use mesh::{mesh_triangles, mesh_triangles_with_uvs};
+pub use mesh::{mesh_triangles, mesh_triangles_with_uvs, IndexedMesh};
 pub use obj::{load_obj, ObjMesh};
 pub use plane::Plane;
 pub use ply::{load_ply, parse_ply, PlyMesh};

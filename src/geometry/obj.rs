@@ -15,41 +15,16 @@ use std::path::Path;
 
 use glam::{Vec2, Vec3};
 
-use super::{mesh_triangles_with_uvs, GeometryError, Primitive, Transform};
+use super::{GeometryError, IndexedMesh};
 
 /// An indexed triangle mesh read from an OBJ file, in the file's own
-/// coordinates (metres unless the scene says otherwise).
-#[derive(Debug, Clone, PartialEq)]
-pub struct ObjMesh {
-    /// Vertex positions.
-    pub positions: Vec<Vec3>,
-    /// Three indices into `positions` per triangle, counter-clockwise.
-    pub indices: Vec<u32>,
-    /// One normal per position, if the file has `vn` records. An object
-    /// (`o`/`g`) whose face vertices do not all give a normal gets zero
-    /// normals for all its vertices, which makes its faces shade flat:
-    /// `tobj` returns such an object's normals without saying which vertices
-    /// they belong to.
-    pub normals: Option<Vec<Vec3>>,
-    /// Texture coordinates (u, v), one per position, if any object has them;
-    /// the vertices of objects without them get NaN, and their triangles
-    /// report barycentrics as their `uv`.
-    pub uvs: Option<Vec<Vec2>>,
-}
-
-impl ObjMesh {
-    /// World-space triangle primitives of this mesh under `xf` (see
-    /// [`mesh_triangles`] for the checks and errors).
-    pub fn triangles(&self, xf: &Transform) -> Result<Vec<Primitive>, GeometryError> {
-        mesh_triangles_with_uvs(
-            &self.positions,
-            &self.indices,
-            self.normals.as_deref(),
-            self.uvs.as_deref(),
-            xf,
-        )
-    }
-}
+/// coordinates. Its normals, if the file has `vn` records: an object
+/// (`o`/`g`) whose face vertices do not all give a normal gets zero normals
+/// for all its vertices, which makes its faces shade flat (`tobj` returns
+/// such an object's normals without saying which vertices they belong to).
+/// Its texture coordinates, if any object has `vt` records: the vertices of
+/// objects without them get NaN, and their triangles report barycentrics.
+pub type ObjMesh = IndexedMesh;
 
 /// Reads the OBJ file at `path` into one triangle mesh.
 ///
@@ -87,12 +62,7 @@ fn read_obj<R: BufRead>(reader: &mut R, path: &Path) -> Result<ObjMesh, Geometry
             },
         )?;
 
-    let mut mesh = ObjMesh {
-        positions: Vec::new(),
-        indices: Vec::new(),
-        normals: None,
-        uvs: None,
-    };
+    let mut mesh = ObjMesh::default();
     let mut normals = Vec::new();
     let mut any_normals = false;
     let mut uvs = Vec::new();
@@ -147,6 +117,7 @@ fn read_obj<R: BufRead>(reader: &mut R, path: &Path) -> Result<ObjMesh, Geometry
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geometry::Transform;
     use std::io::Cursor;
 
     fn parse(text: &str) -> Result<ObjMesh, GeometryError> {

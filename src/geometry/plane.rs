@@ -54,13 +54,23 @@ impl Plane {
         self.frame.n
     }
 
-    /// Whether the ray meets the plane with `t` in `(t_min, t_max)`; the
-    /// `t` of [`Plane::intersect`], without the hit point and `uv`.
+    /// The ray parameter where it meets the plane, if it lies in
+    /// `(t_min, t_max)`; none for a ray parallel to the plane.
+    #[inline]
+    fn hit_t(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<f32> {
+        let denom = ray.dir.dot(self.frame.n);
+        if denom == 0.0 {
+            return None;
+        }
+        let t = (self.point - ray.origin).dot(self.frame.n) / denom;
+        (t > t_min && t < t_max).then_some(t)
+    }
+
+    /// Whether the ray meets the plane with `t` in `(t_min, t_max)`: the
+    /// test of [`Plane::intersect`], without the hit point and `uv`.
     #[inline]
     pub fn occluded(&self, ray: &Ray, t_min: f32, t_max: f32) -> bool {
-        let denom = ray.dir.dot(self.frame.n);
-        let t = (self.point - ray.origin).dot(self.frame.n) / denom;
-        denom != 0.0 && t > t_min && t < t_max
+        self.hit_t(ray, t_min, t_max).is_some()
     }
 
     /// The intersection with `t` in `(t_min, t_max)`. `uv` are the
@@ -68,14 +78,7 @@ impl Plane {
     /// the tangents of [`Frame::from_normal`] of the normal.
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         let n = self.frame.n;
-        let denom = ray.dir.dot(n);
-        if denom == 0.0 {
-            return None;
-        }
-        let t = (self.point - ray.origin).dot(n) / denom;
-        if !(t > t_min && t < t_max) {
-            return None;
-        }
+        let t = self.hit_t(ray, t_min, t_max)?;
         // Project the point onto the plane to remove rounding off it
         let rel = ray.at(t) - self.point;
         let rel = rel - rel.dot(n) * n;

@@ -19,36 +19,13 @@ use std::path::Path;
 
 use glam::{Vec2, Vec3};
 
-use super::{mesh_triangles_with_uvs, GeometryError, Primitive, Transform};
+use super::{GeometryError, IndexedMesh};
 
-/// An indexed triangle mesh read from a PLY file.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PlyMesh {
-    /// Vertex positions, in the file's units (metres unless the scene scales
-    /// them).
-    pub positions: Vec<Vec3>,
-    /// Three indices per triangle, counter-clockwise.
-    pub indices: Vec<u32>,
-    /// One normal per vertex, if the file has `nx`, `ny` and `nz`.
-    pub normals: Option<Vec<Vec3>>,
-    /// One texture coordinate pair per vertex, if the file has `u` and `v`
-    /// (or `s` and `t`, `texture_u` and `texture_v`, `texture_s` and
-    /// `texture_t`: the names in use).
-    pub uvs: Option<Vec<Vec2>>,
-}
-
-impl PlyMesh {
-    /// World-space triangles under `xf` (see [`mesh_triangles_with_uvs`]).
-    pub fn triangles(&self, xf: &Transform) -> Result<Vec<Primitive>, GeometryError> {
-        mesh_triangles_with_uvs(
-            &self.positions,
-            &self.indices,
-            self.normals.as_deref(),
-            self.uvs.as_deref(),
-            xf,
-        )
-    }
-}
+/// An indexed triangle mesh read from a PLY file: normals if the file has
+/// `nx`, `ny` and `nz`, texture coordinates if it has `u` and `v` (or `s`
+/// and `t`, `texture_u` and `texture_v`, `texture_s` and `texture_t`: the
+/// names in use).
+pub type PlyMesh = IndexedMesh;
 
 /// A scalar type of the format.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -141,12 +118,7 @@ pub fn parse_ply(bytes: &[u8], path: &Path) -> Result<PlyMesh, GeometryError> {
     };
     let (encoding, elements, body) = header(bytes).map_err(err)?;
     let mut reader = Body::new(body, encoding);
-    let mut mesh = PlyMesh {
-        positions: Vec::new(),
-        indices: Vec::new(),
-        normals: None,
-        uvs: None,
-    };
+    let mut mesh = PlyMesh::default();
     for element in &elements {
         match element.name.as_str() {
             "vertex" => read_vertices(&mut reader, element, &mut mesh),

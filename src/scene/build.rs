@@ -108,18 +108,11 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
     for (i, obj) in file.objects.iter().enumerate() {
         let path = root.key("objects").index(i);
         let m = *material_index.get(obj.material.as_str()).ok_or_else(|| {
-            let valid: Vec<&str> = material_index.keys().copied().collect();
-            BuildError::new(
+            unknown_name(
                 &path.key("material"),
-                format!(
-                    "unknown material \"{}\"; valid: {}",
-                    obj.material,
-                    if valid.is_empty() {
-                        "(none: define one in a [materials.<name>] table)".to_string()
-                    } else {
-                        valid.join(", ")
-                    }
-                ),
+                "material",
+                &obj.material,
+                material_index.keys().copied(),
             )
         })?;
         let xf = match &obj.transform {
@@ -129,17 +122,11 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         let mut shape_prims = match &obj.shape {
             ShapeDef::Instance { of } => {
                 let shared = shapes.get(of.as_str()).ok_or_else(|| {
-                    let valid: Vec<&str> = shapes.keys().copied().collect();
-                    BuildError::new(
+                    unknown_name(
                         &path.key("shape").key("of"),
-                        format!(
-                            "unknown shape \"{of}\"; valid: {}",
-                            if valid.is_empty() {
-                                "(none: define one in a [shapes.<name>] table)".to_string()
-                            } else {
-                                valid.join(", ")
-                            }
-                        ),
+                        "shape",
+                        of,
+                        shapes.keys().copied(),
                     )
                 })?;
                 vec![geometry::Instance::new(shared.clone(), xf).into()]
@@ -195,6 +182,49 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
 /// e.g. 4 mm for a scene 2 m across.
 fn auto_caustic_radius(accel: &Accel) -> f32 {
     2.0 * SceneSphere::around(&accel.bounds()).radius / 500.0
+}
+
+/// The error for a reference to a `[<kind>s.<name>]` table that does not
+/// exist, listing the names that do.
+fn unknown_name<'a>(
+    path: &KeyPath,
+    kind: &str,
+    name: &str,
+    valid: impl Iterator<Item = &'a str>,
+) -> BuildError {
+    let valid: Vec<&str> = valid.collect();
+    BuildError::new(
+        path,
+        format!(
+            "unknown {kind} \"{name}\"; valid: {}",
+            if valid.is_empty() {
+                format!("(none: define one in a [{kind}s.<name>] table)")
+            } else {
+                valid.join(", ")
+            }
+        ),
+    )
+}
+
+/// `v` if it is finite.
+fn finite_f64(v: f64, path: &KeyPath) -> Result<f64> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(BuildError::new(
+            path,
+            format!("must be a finite number, got {v}"),
+        ))
+    }
+}
+
+/// `v` if it is finite and > 0.
+fn positive_f64(v: f64, path: &KeyPath) -> Result<f64> {
+    if finite_f64(v, path)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(BuildError::new(path, format!("must be > 0, got {v}")))
+    }
 }
 
 fn finite(v: f64, path: &KeyPath) -> Result<f32> {
@@ -605,38 +635,10 @@ fn atmosphere(
              integrator = \"whitted\" and [render.caustics] off",
         ));
     }
-    let num = |v: f64, key: &str| -> Result<f64> {
-        if v.is_finite() {
-            Ok(v)
-        } else {
-            Err(BuildError::new(
-                &path.key("profile").key(key),
-                format!("must be a finite number, got {v}"),
-            ))
-        }
-    };
-    // A profile's length: finite and > 0
-    let length = |v: f64, key: &str| -> Result<f64> {
-        let v = num(v, key)?;
-        if v > 0.0 {
-            Ok(v)
-        } else {
-            Err(BuildError::new(
-                &path.key("profile").key(key),
-                format!("must be > 0, got {v}"),
-            ))
-        }
-    };
-    let positive = |v: Option<f64>, default: f64, key: &str| -> Result<f64> {
-        let v = v.unwrap_or(default);
-        if v.is_finite() && v > 0.0 {
-            Ok(v)
-        } else {
-            Err(BuildError::new(
-                &path.key(key),
-                format!("must be a finite number > 0, got {v}"),
-            ))
-        }
+    let num = |v: f64, key: &str| finite_f64(v, &path.key("profile").key(key));
+    let length = |v: f64, key: &str| positive_f64(v, &path.key("profile").key(key));
+    let positive = |v: Option<f64>, default: f64, key: &str| {
+        positive_f64(v.unwrap_or(default), &path.key(key))
     };
     let profile = match &a.profile {
         ProfileDef::Linear {
@@ -703,16 +705,7 @@ fn atmosphere(
                 values: n
                     .iter()
                     .enumerate()
-                    .map(|(k, &v)| {
-                        if v.is_finite() {
-                            Ok(v)
-                        } else {
-                            Err(BuildError::new(
-                                &at("n").index(k),
-                                format!("must be a finite number, got {v}"),
-                            ))
-                        }
-                    })
+                    .map(|(k, &v)| finite_f64(v, &at("n").index(k)))
                     .collect::<Result<Vec<_>>>()?,
             }
         }
