@@ -40,7 +40,7 @@ enum Command {
     },
     /// Render the benchmark scenes (default, whitted-1980, soap-bubbles,
     /// glass-and-copper with the path tracer, mirage-road with and without
-    /// curved rays) at a fixed size and report Msamples/s, then the colour
+    /// curved rays, mirage-sea, black-hole) at a fixed size and report Msamples/s, then the colour
     /// noise of the split and terminate dispersion modes, then photons/s and
     /// the time to a given error of the caustic in prism-rainbow, then BVH
     /// build and render times of meshes of 10³ to 10⁶ triangles and of 100
@@ -471,6 +471,10 @@ fn run_bench(args: BenchArgs) -> Result<(), Failure> {
         "mirage-road without its atmosphere (straight rays)",
         straight,
     )?;
+    for (name, source) in scene::BENT_LIGHT_BENCH_SCENES {
+        let scene = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
+        bench_scene(&args, name, scene)?;
+    }
     bench_dispersion(&args)?;
     bench_caustics(&args)?;
     bench_mesh_scaling(&args)
@@ -651,8 +655,9 @@ fn bench_scene(args: &BenchArgs, name: &str, mut scene: Scene) -> Result<(), Fai
     times.sort_by(f64::total_cmp);
     let median = times[times.len() / 2];
     println!(
-        "bench: {name}, {} (median of {} runs; threads: {})",
+        "bench: {name}, {}, {:.2} µs per ray (median of {} runs; threads: {})",
         summary(&scene.settings, &stats, median),
+        median / stats.rays.max(1) as f64 * 1e6,
         args.runs,
         args.threads
             .map_or("all cores".to_string(), |n| n.to_string())

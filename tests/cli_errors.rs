@@ -1030,3 +1030,69 @@ fn an_atmosphere_table_needs_increasing_heights() {
         &["strictly increasing", "5 after 10"],
     );
 }
+
+#[test]
+fn a_disk_cannot_reach_inside_the_innermost_stable_orbit() {
+    let dir = TestDir::new("disk-inner");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[black_hole]\nschwarzschild_radius_m = 1.0\n[black_hole.disk]\nouter_radius_m = 10.0\ninner_radius_m = 2.0\ntemperature_k = 5000.0",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:24:18",
+        "black_hole.disk.inner_radius_m",
+        &["innermost stable circular orbit", "3 r_s = 3 m"],
+    );
+}
+
+#[test]
+fn a_camera_inside_the_horizon_is_refused() {
+    let dir = TestDir::new("inside-horizon");
+    dir.write(
+        "scene.toml",
+        &scene_with("[black_hole]\nschwarzschild_radius_m = 10.0"),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:8:12",
+        "camera.position",
+        &["outside the horizon", "1.01 r_s = 10.1 m"],
+    );
+}
+
+#[test]
+fn a_black_hole_scene_has_no_objects() {
+    let dir = TestDir::new("hole-objects");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[black_hole]\nschwarzschild_radius_m = 1.0\n[[objects]]\nshape = { type = \"sphere\", center = [0.0, 0.0, 0.0], radius = 1.0 }\nmaterial = \"red\"",
+        ),
+    );
+    let first = one_error(&dir.render(&[]), 2);
+    assert!(
+        first.contains("objects") && first.contains("[black_hole]"),
+        "{first}"
+    );
+}
+
+#[test]
+fn stars_must_fit_between_each_other() {
+    let dir = TestDir::new("stars-wide");
+    dir.write(
+        "scene.toml",
+        &scene_with("[background]\ntype = \"stars\"\ncount = 1000\nradius_deg = 5.0"),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:23:14",
+        "background.radius_deg",
+        &[
+            "too wide for 968 stars",
+            "at most a quarter of their spacing",
+        ],
+    );
+}

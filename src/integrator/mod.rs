@@ -4,6 +4,7 @@
 pub mod camera_path;
 pub mod caustics;
 pub mod curved;
+pub mod lensed;
 pub mod media;
 pub mod path;
 pub mod render;

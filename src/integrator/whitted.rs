@@ -196,6 +196,9 @@ pub fn radiance(
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
     sampler.rays += 1;
+    if let Some(hole) = &scene.black_hole {
+        return super::lensed::radiance(scene, hole, &branch.ray, wl);
+    }
     // Through an atmosphere the ray curves; `ray` is then the straight
     // piece that meets the hit, or the one it leaves the air along
     let (ray, hit) = match &scene.atmosphere {

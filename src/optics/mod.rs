@@ -5,6 +5,7 @@
 //! viewer, `wi` towards the light or the sampled direction, both unit vectors.
 
 pub mod beer;
+pub mod black_hole;
 pub mod complex;
 pub mod dispersion;
 pub mod fresnel;

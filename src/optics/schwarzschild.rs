@@ -112,21 +112,25 @@ pub fn follow(r_s: f64, r0: f64, w0: f64) -> Orbit {
     Orbit::Captured { phi }
 }
 
+/// The cubic Hermite interpolant at `t` ∈ [0, 1] with values `y0`, `y1`
+/// and slopes (per unit of the parameter) `m0`, `m1` at the ends.
+#[inline]
+fn hermite(y0: f64, m0: f64, y1: f64, m1: f64, t: f64) -> f64 {
+    let (t2, t3) = (t * t, t * t * t);
+    (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+        + (t3 - 2.0 * t2 + t) * m0
+        + (-2.0 * t3 + 3.0 * t2) * y1
+        + (t3 - t2) * m1
+}
+
 /// The root in [0, 1] of the cubic Hermite interpolant with values `y0`,
 /// `y1` and slopes (per unit of the parameter) `m0`, `m1`, for y0 > 0 ≥ y1:
 /// bisection, 50 halvings.
 fn hermite_root(y0: f64, m0: f64, y1: f64, m1: f64) -> f64 {
-    let at = |t: f64| {
-        let (t2, t3) = (t * t, t * t * t);
-        (2.0 * t3 - 3.0 * t2 + 1.0) * y0
-            + (t3 - 2.0 * t2 + t) * m0
-            + (-2.0 * t3 + 3.0 * t2) * y1
-            + (t3 - t2) * m1
-    };
     let (mut lo, mut hi) = (0.0, 1.0);
     for _ in 0..50 {
         let mid = 0.5 * (lo + hi);
-        if at(mid) > 0.0 {
+        if hermite(y0, m0, y1, m1, mid) > 0.0 {
             lo = mid;
         } else {
             hi = mid;
@@ -149,6 +153,129 @@ pub fn deflection(r_s: f64, b: f64) -> Option<f64> {
         Orbit::Escaped { phi, .. } => Some(phi - PI),
         Orbit::Captured { .. } => None,
     }
+}
+
+/// A point of an orbit: polar angle φ (radians), u = 1/r and w = du/dφ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrbitPoint {
+    /// Polar angle in the orbital plane, radians.
+    pub phi: f64,
+    /// 1/r.
+    pub u: f64,
+    /// du/dφ.
+    pub w: f64,
+}
+
+impl OrbitPoint {
+    /// u at angle `phi` between `self` and the later point `next`, from the
+    /// cubic Hermite interpolant of their values and slopes (the RK4 step's
+    /// own order of accuracy is not lost: the interpolant is third order).
+    pub fn u_at(&self, next: &OrbitPoint, phi: f64) -> f64 {
+        let h = next.phi - self.phi;
+        hermite(self.u, self.w * h, next.u, next.w * h, (phi - self.phi) / h)
+    }
+}
+
+/// The orbit of a ray that leaves a static observer at radius `r0` at angle
+/// α to the outward radial direction (as the observer measures it, given by
+/// cos α and sin α ≥ 0): its impact parameter b = r0 sin α / √(1 − r_s/r0)
+/// and its start (φ = 0, u = 1/r0, du/dφ = −u √(1 − r_s u) cot α), from the
+/// observer's local frame (Synge, MNRAS 131, 463 (1966): the angle of the
+/// shadow's edge seen from r0 is sin α = (b_c/r0) √(1 − r_s/r0)). Needs
+/// r0 > r_s and sin α > 0 (a radial ray has no orbital plane).
+pub fn from_static_observer(
+    r_s: f64,
+    r0: f64,
+    cos_alpha: f64,
+    sin_alpha: f64,
+) -> (f64, OrbitPoint) {
+    let u = 1.0 / r0;
+    let lapse = (1.0 - r_s * u).sqrt();
+    let b = r0 * sin_alpha / lapse;
+    let w = -u * lapse * cos_alpha / sin_alpha;
+    (b, OrbitPoint { phi: 0.0, u, w })
+}
+
+/// How [`march`] ended.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum MarchEnd {
+    /// The ray reached infinity at this polar angle, radians.
+    Escaped(f64),
+    /// It crossed the horizon, or wound round the photon sphere
+    /// [`MAX_TURNS`] times.
+    Captured,
+    /// The visitor stopped it.
+    Stopped,
+}
+
+/// The largest φ step of [`march`], radians: a chord across it is off the
+/// orbit by r h²/8, 5·10⁻⁵ r.
+const MARCH_MAX_STEP: f64 = 0.02;
+/// [`march`]'s step as a fraction of u/|du/dφ|: u changes by about 10 % per
+/// step where it changes fast (a ray falling in from far away).
+const MARCH_REL_STEP: f64 = 0.1;
+/// [`march`]'s smallest step, radians (a ray from infinity starts with
+/// u = 0).
+const MARCH_MIN_STEP: f64 = 1e-4;
+/// A receding ray is taken to infinity in one step once u/|du/dφ| (the φ
+/// left to go along a straight line) is below this: the step, 2u/|du/dφ| ≤
+/// 0.1 rad, crosses a nearly straight piece that RK4 follows closely.
+const MARCH_FAR_SCALE: f64 = 0.05;
+
+/// Follows the orbit from `start` with φ increasing, in RK4 steps sized for
+/// rendering (at most [`MARCH_MAX_STEP`], shorter where u changes fast),
+/// calling `visit(from, to)` for every step (for the caller's own
+/// intersection tests along the ray); `visit` returns `false` to stop. A
+/// last step that reaches infinity is passed with `to.u ≤ 0`.
+pub fn march(
+    r_s: f64,
+    start: OrbitPoint,
+    mut visit: impl FnMut(&OrbitPoint, &OrbitPoint) -> bool,
+) -> MarchEnd {
+    let mut at = start;
+    while at.phi < MAX_TURNS * 2.0 * PI {
+        let scale = if at.w == 0.0 {
+            f64::INFINITY
+        } else {
+            at.u / at.w.abs()
+        };
+        let mut h = (MARCH_REL_STEP * scale).clamp(MARCH_MIN_STEP, MARCH_MAX_STEP);
+        if at.w < 0.0 && scale < MARCH_FAR_SCALE {
+            // Receding and far out: a step that certainly reaches u = 0
+            h = h.max(2.0 * scale);
+        }
+        let (u, w) = rk4_step(r_s, at.u, at.w, h);
+        let next = OrbitPoint {
+            phi: at.phi + h,
+            u,
+            w,
+        };
+        if !visit(&at, &next) {
+            return MarchEnd::Stopped;
+        }
+        if u <= 0.0 {
+            let f = hermite_root(at.u, at.w * h, u, w * h);
+            return MarchEnd::Escaped(at.phi + f * h);
+        }
+        if u * r_s >= 1.0 {
+            return MarchEnd::Captured;
+        }
+        at = next;
+    }
+    MarchEnd::Captured
+}
+
+/// The frequency ratio g = ν_∞/ν_emitted of light from gas on a circular
+/// geodesic orbit at radius `r` (angular velocity Ω = √(GM/r³) =
+/// √(r_s/(2r³)), counter-clockwise about the orbit's axis) whose photon has
+/// angular momentum `l_z` about that axis per unit energy at infinity:
+/// g = √(1 − 3r_s/(2r)) / (1 − Ω l_z) (Cunningham, ApJ 202, 788 (1975);
+/// Luminet, A&A 75, 228 (1979), §4: 1 + z = (1 + Ω b sin i sin α)/√(1 − 3M/r)).
+/// Gravitational redshift, the transverse Doppler effect and the beaming
+/// towards the gas's motion are all in it. Needs r > 3r_s/2.
+pub fn orbiting_emitter_redshift(r: f64, r_s: f64, l_z: f64) -> f64 {
+    let omega = (0.5 * r_s / (r * r * r)).sqrt();
+    (1.0 - 1.5 * r_s / r).sqrt() / (1.0 - omega * l_z)
 }
 
 #[cfg(test)]
@@ -246,5 +373,101 @@ mod tests {
         assert!((static_redshift(r, r_s) - (1.0 - 0.5 / r)).abs() < 1e-12);
         assert_eq!(static_redshift(r_s, r_s), 0.0);
         assert!((static_redshift(4.0, r_s) - 0.75f64.sqrt()).abs() < 1e-15);
+    }
+    #[test]
+    fn marching_in_render_steps_keeps_the_deflection() {
+        // The renderer's coarse steps against the fine fixed-step orbit:
+        // strong (b = 3 r_s, 2.9 rad), moderate and weak field; 1e-5 rad is
+        // a hundredth of a pixel at a 60° field of view over 1000 pixels
+        let r_s = 1.0;
+        for b in [2.7, 3.0, 5.0, 20.0, 1000.0] {
+            let start = OrbitPoint {
+                phi: 0.0,
+                u: 0.0,
+                w: 1.0 / b,
+            };
+            let mut steps = 0;
+            let end = march(r_s, start, |_, _| {
+                steps += 1;
+                true
+            });
+            let MarchEnd::Escaped(phi) = end else {
+                panic!("b = {b}: {end:?}");
+            };
+            let fine = deflection(r_s, b).unwrap();
+            assert!(
+                (phi - PI - fine).abs() < 1e-5,
+                "b = {b}: {} against {fine}",
+                phi - PI
+            );
+            assert!(steps < 2000, "b = {b}: {steps} steps");
+        }
+        assert_eq!(
+            march(
+                r_s,
+                OrbitPoint {
+                    phi: 0.0,
+                    u: 0.0,
+                    w: 1.0 / 2.5
+                },
+                |_, _| true
+            ),
+            MarchEnd::Captured
+        );
+    }
+
+    #[test]
+    fn a_static_observer_sees_the_shadow_edge_at_synges_angle() {
+        // Synge 1966: from r0 the shadow's edge is at sin α = (b_c/r0)
+        // √(1 − r_s/r0), with α from the direction away from the hole
+        // (π − α from the direction to it)
+        let r_s = 1.0;
+        let b_c = critical_impact_parameter(r_s);
+        for r0 in [4.0, 10.0, 1000.0] {
+            let sin_edge = b_c / r0 * (1.0 - r_s / r0).sqrt();
+            for (factor, captured) in [(1.0 - 1e-6, true), (1.0 + 1e-6, false)] {
+                let sin_a: f64 = sin_edge * factor;
+                // Looking towards the hole: cos α < 0
+                let cos_a = -(1.0 - sin_a * sin_a).sqrt();
+                let (b, start) = from_static_observer(r_s, r0, cos_a, sin_a);
+                // The start lies on the orbit of impact parameter b
+                let e = start.w * start.w + start.u * start.u - r_s * start.u.powi(3);
+                assert!((e * b * b - 1.0).abs() < 1e-12, "{e}");
+                let end = march(r_s, start, |_, _| true);
+                assert_eq!(
+                    end == MarchEnd::Captured,
+                    captured,
+                    "r0 = {r0}, ×{factor}: {end:?}"
+                );
+            }
+        }
+        // Far away b is the flat r0 sin α
+        let (b, _) = from_static_observer(r_s, 1e9, -0.6, 0.8);
+        assert!((b / 0.8e9 - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn orbiting_gas_redshift_is_gravity_times_doppler() {
+        // Independently, in the static observer's frame at r: the gas moves
+        // at v = √(M/(r − 2M)) (Bardeen, Press & Teukolsky, ApJ 178, 347
+        // (1972), eq. 2.13 with a = 0; M = r_s/2), so a photon sent at angle
+        // α from the outward radial direction, in the orbital plane, has
+        // cos ψ = sin α with the velocity and g = √(1 − r_s/r) /
+        // (γ (1 − v sin α)) (static redshift × special-relativistic Doppler);
+        // its l_z = r sin α/√(1 − r_s/r) (from_static_observer's b)
+        let r_s = 1.0;
+        for r in [3.0f64, 6.0, 40.0] {
+            let v: f64 = (0.5 * r_s / (r - r_s)).sqrt();
+            let gamma = 1.0 / (1.0 - v * v).sqrt();
+            for alpha in [0.0f64, 0.5, PI / 2.0, 2.0, -PI / 2.0, -1.0] {
+                let l_z = r * alpha.sin() / (1.0 - r_s / r).sqrt();
+                let expected = static_redshift(r, r_s) / (gamma * (1.0 - v * alpha.sin()));
+                let g = orbiting_emitter_redshift(r, r_s, l_z);
+                assert!(
+                    (g / expected - 1.0).abs() < 1e-12,
+                    "r = {r}, α = {alpha}: {g} {expected}"
+                );
+            }
+        }
     }
 }

@@ -2,8 +2,10 @@
 //!
 //! Either a constant spectrum, or a simple sky: above the horizon the radiance
 //! blends from `horizon` to `zenith` with the sine of the elevation, below it
-//! is `ground` (the sky model of the lecture's "realistic termination colour").
+//! is `ground` (the sky model of the lecture's "realistic termination colour");
+//! or a procedural star field ([`StarField`]).
 
+use super::stars::StarField;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use glam::Vec3;
 
@@ -21,6 +23,8 @@ pub enum Background {
         /// Radiance of every direction below the horizon.
         ground: Spectrum,
     },
+    /// Stars on a black sky.
+    Stars(StarField),
 }
 
 impl Background {
@@ -42,6 +46,7 @@ impl Background {
                     horizon.sample(wl) * (1.0 - t) + zenith.sample(wl) * t
                 }
             }
+            Background::Stars(field) => field.eval(dir.as_dvec3().normalize(), wl),
         }
     }
 }

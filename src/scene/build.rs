@@ -5,7 +5,7 @@ use super::error::{BuildError, KeyPath};
 use super::format::*;
 use super::{
     Background, CausticSettings, Dispersion, Integrator, Light, RenderSettings, Scene, SceneSphere,
-    Surface, WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
+    StarField, Surface, WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
 };
 use crate::geometry::{self, Accel, Camera, Filter, GeometryError, Primitive, Transform};
 use crate::material::{CoatedBase, Material};
@@ -16,6 +16,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
+mod black_hole;
 mod material;
 
 use material::material;
@@ -38,6 +39,11 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         .atmosphere
         .as_ref()
         .map(|a| atmosphere(a, &settings, &root.key("atmosphere")))
+        .transpose()?;
+    let black_hole = file
+        .black_hole
+        .as_ref()
+        .map(|h| black_hole::black_hole(file, h, &settings, &root.key("black_hole")))
         .transpose()?;
 
     // Materials, in name order; objects refer to them by index.
@@ -173,6 +179,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         light_primitives,
         background,
         atmosphere,
+        black_hole,
         warnings,
     })
 }
@@ -762,6 +769,10 @@ fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result<Backgr
             ("zenith", b.zenith.is_some()),
             ("horizon", b.horizon.is_some()),
             ("ground", b.ground.is_some()),
+            ("count", b.count.is_some()),
+            ("radius_deg", b.radius_deg.is_some()),
+            ("brightness", b.brightness.is_some()),
+            ("seed", b.seed.is_some()),
         ];
         for (key, present) in given {
             if present && !allowed.contains(&key) {
@@ -797,6 +808,39 @@ fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result<Backgr
                 horizon: opt_spectrum(&b.horizon, 0.0, e, ctx, &path.key("horizon"))?,
                 ground: opt_spectrum(&b.ground, 0.0, e, ctx, &path.key("ground"))?,
             })
+        }
+        BackgroundKind::Stars => {
+            only(&["count", "radius_deg", "brightness", "seed"])?;
+            let count = b.count.unwrap_or(20_000);
+            if !(1..=100_000_000).contains(&count) {
+                return Err(BuildError::new(
+                    &path.key("count"),
+                    format!("must be from 1 to 100000000 stars, got {count}"),
+                ));
+            }
+            let radius_deg = positive_f64(b.radius_deg.unwrap_or(0.05), &path.key("radius_deg"))?;
+            let field = StarField::new(
+                count as u32,
+                radius_deg.to_radians(),
+                positive_f64(b.brightness.unwrap_or(1.0), &path.key("brightness"))?,
+                b.seed.unwrap_or(0) as u64,
+            );
+            // Each star must fit in its cell (see scene/stars.rs)
+            let cell_deg = (4.0 * std::f64::consts::PI / field.count() as f64)
+                .sqrt()
+                .to_degrees();
+            if radius_deg > 0.25 * cell_deg {
+                return Err(BuildError::new(
+                    &path.key("radius_deg"),
+                    format!(
+                        "{radius_deg}° is too wide for {} stars: at most a quarter of their \
+                         spacing, {:.4}°",
+                        field.count(),
+                        0.25 * cell_deg
+                    ),
+                ));
+            }
+            Ok(Background::Stars(field))
         }
     }
 }

@@ -31,6 +31,9 @@ pub struct SceneFile {
     pub materials: BTreeMap<String, MaterialDef>,
     /// `[atmosphere]`: air of varying index around the objects (curved rays).
     pub atmosphere: Option<AtmosphereDef>,
+    /// `[black_hole]`: a Schwarzschild black hole that bends the camera's
+    /// rays, with an accretion disk.
+    pub black_hole: Option<BlackHoleDef>,
     /// `[shapes.<name>]`: named shapes, built once and placed by objects
     /// with `shape = { type = "instance", of = "<name>" }`.
     #[serde(default)]
@@ -440,6 +443,39 @@ pub enum ProfileDef {
     },
 }
 
+/// `[black_hole]`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BlackHoleDef {
+    /// Centre, m (default the origin).
+    pub center: Option<Vec3Def>,
+    /// r_s = 2GM/c², m.
+    pub schwarzschild_radius_m: f64,
+    /// Gravitational and Doppler shift of the disk's light (default true).
+    pub shifts: Option<bool>,
+    /// `[black_hole.disk]`: the accretion disk.
+    pub disk: Option<DiskDef>,
+}
+
+/// `[black_hole.disk]`: a thin blackbody disk in circular orbits.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DiskDef {
+    /// Inner radius, m (default 3 r_s, the innermost stable orbit).
+    pub inner_radius_m: Option<f64>,
+    /// Outer radius, m.
+    pub outer_radius_m: f64,
+    /// Normal of the disk; the gas orbits counter-clockwise about it
+    /// (default +y).
+    pub axis: Option<Vec3Def>,
+    /// Temperature at the inner edge, K.
+    pub temperature_k: f64,
+    /// q in T = T_in (r/r_in)^(−q) (default 0.75).
+    pub exponent: Option<f64>,
+    /// Luminance Y of the inner edge's unshifted light (default 1).
+    pub luminance: Option<f64>,
+}
+
 /// How curved rays are integrated.
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
@@ -454,7 +490,7 @@ pub enum CurveDef {
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct BackgroundDef {
-    /// `"constant"` (the default) or `"sky"`.
+    /// `"constant"` (the default), `"sky"` or `"stars"`.
     #[serde(rename = "type", default)]
     pub kind: BackgroundKind,
     /// Radiance of a constant background.
@@ -465,6 +501,14 @@ pub struct BackgroundDef {
     pub horizon: Option<SpectrumDef>,
     /// Radiance of the ground below the horizon.
     pub ground: Option<SpectrumDef>,
+    /// Stars: about how many over the whole sky.
+    pub count: Option<i64>,
+    /// Stars: angular radius of a star, degrees.
+    pub radius_deg: Option<f64>,
+    /// Stars: radiance of the faintest star at 555 nm.
+    pub brightness: Option<f64>,
+    /// Stars: seed of their places, colours and fluxes.
+    pub seed: Option<i64>,
 }
 
 /// The kind of background.
@@ -476,6 +520,8 @@ pub enum BackgroundKind {
     Constant,
     /// Zenith/horizon blend above the horizon, ground below.
     Sky,
+    /// A procedural star field.
+    Stars,
 }
 
 /// `[materials.<name>]`.

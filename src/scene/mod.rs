@@ -12,11 +12,13 @@ mod error;
 pub mod format;
 mod light;
 mod serde_place;
+mod stars;
 
 pub use background::Background;
 pub use build::check_resolution;
 pub use error::{BuildError, KeyPath, Location, Locator, SceneError, Seg};
 pub use light::{Emission, Light, LightSample, SceneSphere};
+pub use stars::StarField;
 
 use crate::geometry::{Accel, Camera, Filter, Transform};
 use crate::material::Material;
@@ -59,6 +61,19 @@ pub const CURVED_BENCH_SCENE: (&str, &str) = (
     "mirage-road (curved rays)",
     include_str!("../../scenes/mirage-road.toml"),
 );
+
+/// The other scenes of bent light `newton bench` measures: long ducted
+/// rays over the sea, and geodesics round a black hole.
+pub const BENT_LIGHT_BENCH_SCENES: [(&str, &str); 2] = [
+    (
+        "mirage-sea (ducted rays)",
+        include_str!("../../scenes/mirage-sea.toml"),
+    ),
+    (
+        "black-hole (geodesics)",
+        include_str!("../../scenes/black-hole.toml"),
+    ),
+];
 
 /// The scene `newton bench` measures photon mapping on.
 pub const CAUSTIC_BENCH_SCENE: (&str, &str) = (
@@ -217,6 +232,8 @@ pub struct Scene {
     /// Air of varying index around the objects, if the scene has one: rays
     /// outside objects follow curves through it.
     pub atmosphere: Option<crate::optics::gradient::Atmosphere>,
+    /// A black hole that bends the camera's rays, if the scene has one.
+    pub black_hole: Option<crate::optics::black_hole::BlackHole>,
     /// Things the user should know that do not stop the render, one per
     /// material at most (e.g. an index formula used outside its published
     /// validity range); the command line prints them.

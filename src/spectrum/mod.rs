@@ -24,7 +24,9 @@ pub use cie::{Cmf, Observer};
 pub use integrate::xyz_of;
 pub use metals::{metal_citation, named_conductor, METAL_NAMES};
 pub use sampled::SampledSpectrum;
-pub use spectrum::{planck, Spectrum, SpectrumError, SpectrumKind};
+pub use spectrum::{
+    blackbody_luminance, planck, Spectrum, SpectrumError, SpectrumKind, MIN_BLACKBODY_K,
+};
 pub use wavelengths::{
     sample_visible_wavelength, sample_visible_wavelength_pdf, visible_wavelength_pdf,
     SampledWavelengths, LAMBDA_MAX_NM, LAMBDA_MIN_NM, N_WAVELENGTHS,

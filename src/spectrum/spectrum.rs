@@ -154,6 +154,13 @@ pub struct Spectrum {
 }
 
 /// Y (CIE 1931, newton's normalisation Σ S ȳ / Σ ȳ) of a function on the 1 nm grid.
+/// The luminance Y of Planck's law at `temperature_k` (its unnormalised
+/// [`planck`] values), by the sum over the 1 nm CIE 1931 grid of DESIGN.md
+/// §2: the factor that [`Spectrum::blackbody`] divides by.
+pub fn blackbody_luminance(temperature_k: f64) -> f64 {
+    luminance_on_grid(|l| planck(l, temperature_k))
+}
+
 fn luminance_on_grid(f: impl Fn(f64) -> f64) -> f64 {
     let cmf = Cmf::get(Observer::Cie1931);
     let sum: f64 = (0..TABLE_LEN)
@@ -260,7 +267,7 @@ impl Spectrum {
                 value: temperature_k,
             });
         }
-        let norm = 1.0 / luminance_on_grid(|l| planck(l, temperature_k));
+        let norm = 1.0 / blackbody_luminance(temperature_k);
         Ok(Self::unscaled(SpectrumKind::Blackbody {
             temperature_k,
             grid: Grid::from_fn(|l| planck(l, temperature_k) * norm),

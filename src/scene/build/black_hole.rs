@@ -1,0 +1,118 @@
+//! `[black_hole]`: the hole and its disk checked, the defaults filled in.
+//!
+//! A black-hole scene holds the hole, its disk and the background: the
+//! camera's rays are followed along geodesics to the horizon, the disk or
+//! infinity. Objects are refused, because the light they would reflect
+//! would need the frequency shift between them and the camera, which the
+//! Whitted tree does not carry; the same holds for an `[atmosphere]`, the
+//! path tracer and caustics.
+
+use super::*;
+use crate::optics::black_hole::{BlackHole, Disk};
+use crate::spectrum::{blackbody_luminance, MIN_BLACKBODY_K};
+
+/// Checks `[black_hole]` against the rest of the scene and builds it.
+pub(super) fn black_hole(
+    file: &SceneFile,
+    h: &BlackHoleDef,
+    settings: &RenderSettings,
+    path: &KeyPath,
+) -> Result<BlackHole> {
+    if settings.integrator != Integrator::Whitted || settings.caustics.is_some() {
+        return Err(BuildError::new(
+            path,
+            "a black hole's rays are followed by the Whitted integrator only: it needs \
+             integrator = \"whitted\" and [render.caustics] off",
+        ));
+    }
+    if file.atmosphere.is_some() {
+        return Err(BuildError::new(
+            &KeyPath::root().key("atmosphere"),
+            "a scene with a [black_hole] cannot also have an [atmosphere]",
+        ));
+    }
+    if !file.objects.is_empty() {
+        return Err(BuildError::new(
+            &KeyPath::root().key("objects"),
+            "a scene with a [black_hole] holds the hole, its disk and the background only: \
+             light reflected by objects near the hole would need their frequency shift, \
+             which is not modelled",
+        ));
+    }
+    let center = vec3(&h.center.unwrap_or([0.0; 3]), &path.key("center"))?.as_dvec3();
+    let r_s = positive_f64(
+        h.schwarzschild_radius_m,
+        &path.key("schwarzschild_radius_m"),
+    )?;
+
+    // The camera must be a static observer outside the horizon
+    let eye = match &file.camera {
+        CameraDef::Perspective { position, .. } | CameraDef::Orthographic { position, .. } => {
+            position
+        }
+    };
+    let eye_r = (glam::DVec3::from_array(*eye) - center).length();
+    if eye_r <= 1.01 * r_s {
+        return Err(BuildError::new(
+            &KeyPath::root().key("camera").key("position"),
+            format!(
+                "is {eye_r} m from the black hole's centre; a camera must stay outside the \
+                 horizon, beyond 1.01 r_s = {} m",
+                1.01 * r_s
+            ),
+        ));
+    }
+
+    let disk = match &h.disk {
+        None => None,
+        Some(d) => {
+            let p = path.key("disk");
+            let inner = positive_f64(
+                d.inner_radius_m.unwrap_or(3.0 * r_s),
+                &p.key("inner_radius_m"),
+            )?;
+            if inner < 3.0 * r_s * (1.0 - 1e-12) {
+                return Err(BuildError::new(
+                    &p.key("inner_radius_m"),
+                    format!(
+                        "{inner} m is inside the innermost stable circular orbit, 3 r_s = {} m: \
+                         a thin disk ends there",
+                        3.0 * r_s
+                    ),
+                ));
+            }
+            let outer = positive_f64(d.outer_radius_m, &p.key("outer_radius_m"))?;
+            if outer <= inner {
+                return Err(BuildError::new(
+                    &p.key("outer_radius_m"),
+                    format!("must be greater than inner_radius_m = {inner} m, got {outer}"),
+                ));
+            }
+            let temperature_k = positive_f64(d.temperature_k, &p.key("temperature_k"))?;
+            if temperature_k < MIN_BLACKBODY_K {
+                return Err(BuildError::new(
+                    &p.key("temperature_k"),
+                    format!("must be at least {MIN_BLACKBODY_K} K, got {temperature_k}"),
+                ));
+            }
+            let exponent = finite_f64(d.exponent.unwrap_or(0.75), &p.key("exponent"))?;
+            let luminance = positive_f64(d.luminance.unwrap_or(1.0), &p.key("luminance"))?;
+            Some(Disk {
+                inner,
+                outer,
+                axis: unit(&d.axis.unwrap_or([0.0, 1.0, 0.0]), &p.key("axis"))?
+                    .as_dvec3()
+                    .normalize(),
+                temperature_k,
+                exponent,
+                scale: luminance / blackbody_luminance(temperature_k),
+            })
+        }
+    };
+    Ok(BlackHole {
+        center,
+        r_s,
+        disk,
+        shifts: h.shifts.unwrap_or(true),
+    })
+}
