@@ -40,7 +40,8 @@ enum Command {
     },
     /// Render the benchmark scenes (default, whitted-1980, soap-bubbles,
     /// glass-and-copper with the path tracer, mirage-road with and without
-    /// curved rays, mirage-sea, black-hole) at a fixed size and report Msamples/s, then the colour
+    /// curved rays; mirage-sea, green-flash and black-hole at a quarter of
+    /// the size) at a fixed size and report Msamples/s, then the colour
     /// noise of the split and terminate dispersion modes, then photons/s and
     /// the time to a given error of the caustic in prism-rainbow, then BVH
     /// build and render times of meshes of 10³ to 10⁶ triangles and of 100
@@ -471,9 +472,16 @@ fn run_bench(args: BenchArgs) -> Result<(), Failure> {
         "mirage-road without its atmosphere (straight rays)",
         straight,
     )?;
+    // Bent light at a quarter of the bench's size in each direction: a
+    // green-flash sample takes four rays of up to 2000 km each
+    let quarter = BenchArgs {
+        width: (args.width / 4).max(1),
+        height: (args.height / 4).max(1),
+        ..args
+    };
     for (name, source) in scene::BENT_LIGHT_BENCH_SCENES {
         let scene = scene::parse_scene(source, name, Path::new(".")).map_err(Failure::usage)?;
-        bench_scene(&args, name, scene)?;
+        bench_scene(&quarter, name, scene)?;
     }
     bench_dispersion(&args)?;
     bench_caustics(&args)?;

@@ -1096,3 +1096,66 @@ fn stars_must_fit_between_each_other() {
         ],
     );
 }
+
+#[test]
+fn an_air_profile_takes_a_preset_or_a_temperature_profile() {
+    let dir = TestDir::new("air-both");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"air\", preset = \"us_standard_1976\", temperature = [[0.0, 300.0], [10.0, 290.0]] }",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:21:70",
+        "atmosphere.profile.temperature",
+        &["a preset or a temperature profile, not both"],
+    );
+}
+
+#[test]
+fn an_air_temperature_profile_must_climb() {
+    let dir = TestDir::new("air-heights");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"air\", temperature = [[0.0, 300.0], [0.0, 290.0]] }",
+        ),
+    );
+    let first = one_error(&dir.render(&[]), 2);
+    assert!(
+        first.contains("atmosphere.profile.temperature")
+            && first.contains("must be above the previous 0 m"),
+        "{first}"
+    );
+}
+
+#[test]
+fn a_planet_needs_the_adaptive_curve_and_ground_needs_a_planet() {
+    let dir = TestDir::new("planet-layered");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"air\", preset = \"us_standard_1976\" }\ncurve = \"layered\"\nplanet_radius_m = 6371000.0",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:22:9",
+        "atmosphere.curve",
+        &["flat layers", "curve = \"adaptive\""],
+    );
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"air\", preset = \"us_standard_1976\" }\nground = 0.1",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:22:10",
+        "atmosphere.ground",
+        &["needs planet_radius_m"],
+    );
+}

@@ -45,7 +45,9 @@ fn rays_under_the_critical_angle_turn_before_the_road() {
         let angle = critical * factor;
         let dir = Vec3::new(0.0, -(angle.sin() as f32), -(angle.cos() as f32));
         let ray = Ray::new(Vec3::new(0.0, 1.5, 0.0), dir);
-        let (leaving, hit) = curved::intersect(&scene, air, &ray);
+        // The profile is the same at every wavelength: any will do
+        let path = curved::intersect(&scene, air, &ray, 550.0);
+        let (leaving, hit) = (path.ray, path.hit);
         assert_eq!(hit.is_some(), meets_road, "{factor} × the critical angle");
         if !meets_road {
             // It leaves upwards, towards the sky
@@ -72,4 +74,89 @@ fn an_atmosphere_needs_the_whitted_tree() {
         text.contains("atmosphere") && text.contains("whitted"),
         "{text}"
     );
+}
+
+/// scenes/green-flash.toml with the camera turned to `elevation_arcmin`
+/// and `fov_deg` tall, `width` × `height` pixels at `spp`.
+fn green_flash(elevation_arcmin: f64, fov_deg: f64, width: u32, height: u32, spp: u32) -> String {
+    let text = include_str!("../scenes/green-flash.toml");
+    let look_y = 10.0 + 10.0 * (elevation_arcmin / 60.0f64).to_radians().tan();
+    text.replace(
+        "look_at = [0.0, 9.988364, -10.0]",
+        &format!("look_at = [0.0, {look_y}, -10.0]"),
+    )
+    .replace("fov_deg = 0.06667", &format!("fov_deg = {fov_deg}"))
+    .replace(
+        "width = 480\nheight = 240\nspp = 8",
+        &format!("width = {width}\nheight = {height}\nspp = {spp}"),
+    )
+}
+
+#[test]
+fn air_bends_short_wavelengths_more_in_proportion_to_its_refractivity() {
+    // Each wavelength follows its own ray. Low over the sea horizon (4′
+    // below the horizontal from 10 m) the refraction, apparent minus true
+    // elevation, is about 34′ (Bennett 1982: 34.0′ at the horizon for 15 °C
+    // and 101.325 kPa; 2′ allowed, the observer being 10 m up); 5° up, it is
+    // in the ratio of Ciddor's n − 1 at 450 and 650 nm: Oriani's theorem
+    // (R = A tan z − B tan³ z, A ∝ n0 − 1, B ∝ (n0 − 1)(β − (n0 − 1)/2))
+    // departs from it by (Δn/2) tan² z/(1 − β tan² z) = 3e-4 at z = 85°:
+    // 1e-3 allowed. (At the horizon itself R grows faster than n0 − 1: its
+    // dispersion is 9 % larger than the ratio.)
+    use newton::optics::air::standard_refractivity;
+    let scene = parse_scene(
+        &green_flash(-4.0, 0.06667, 4, 4, 1),
+        "g.toml",
+        Path::new("."),
+    )
+    .unwrap();
+    let air = scene.atmosphere.as_ref().unwrap();
+    let refraction = |elevation_arcmin: f64, lambda: f64| {
+        let e = (elevation_arcmin / 60.0).to_radians();
+        let ray = Ray::new(
+            Vec3::new(0.0, 10.0, 0.0),
+            Vec3::new(0.0, e.sin() as f32, -(e.cos() as f32)),
+        );
+        let path = curved::intersect(&scene, air, &ray, lambda);
+        assert!(!path.ground && path.hit.is_none());
+        e - (path.ray.dir.as_dvec3().normalize().y).asin()
+    };
+    let horizon = refraction(-4.0, 550.0).to_degrees() * 60.0;
+    assert!((horizon - 34.0).abs() < 2.0, "{horizon}′");
+    let ratio = refraction(300.0, 450.0) / refraction(300.0, 650.0);
+    let expected = standard_refractivity(450.0) / standard_refractivity(650.0);
+    assert!(
+        (ratio / expected - 1.0).abs() < 1e-3,
+        "{ratio} against {expected}"
+    );
+}
+
+#[test]
+fn the_setting_suns_upper_rim_is_green() {
+    // A column of pixels across the sun's upper limb, 1″ each: from the
+    // top, dark sky, then a band where green outshines red (the short
+    // wavelengths' images stand highest; blue is scattered out), then the
+    // reddened disc, red above green. Its thickness is about the spread
+    // of the refraction between 520 and 620 nm, R Δ(n − 1)/(n − 1) = 34′
+    // × 0.6 % ≈ 12″: 4–30″ allowed for the band edges' definition
+    let toml = green_flash(-3.0, 1.0 / 60.0, 1, 60, 64);
+    let scene = parse_scene(&toml, "g.toml", Path::new(".")).unwrap();
+    let (film, _) = newton::integrator::render(&scene, &|_| {}).unwrap();
+    let rgb = film.to_linear_srgb();
+    let body = rgb[59];
+    assert!(body[0] > 2.0 * body[1], "the disc is red: {body:?}");
+    let luminance = |p: &[f32; 3]| 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    let green: Vec<usize> = (0..60)
+        .filter(|&i| rgb[i][1] > rgb[i][0] && luminance(&rgb[i]) > 0.02 * luminance(&body))
+        .collect();
+    assert!(!green.is_empty(), "no green rim: {rgb:?}");
+    let red_top = (0..60)
+        .find(|&i| rgb[i][0] > rgb[i][1] && luminance(&rgb[i]) > 0.2 * luminance(&body))
+        .unwrap();
+    assert!(
+        green.iter().all(|&i| i < red_top),
+        "green {green:?} not above red from {red_top}"
+    );
+    let thickness = green.len();
+    assert!((4..=30).contains(&thickness), "green band {thickness}″");
 }

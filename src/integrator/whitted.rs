@@ -195,22 +195,68 @@ pub fn radiance(
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
-    sampler.rays += 1;
     if let Some(hole) = &scene.black_hole {
+        sampler.rays += 1;
         return super::lensed::radiance(scene, hole, &branch.ray, wl);
     }
-    // Through an atmosphere the ray curves; `ray` is then the straight
-    // piece that meets the hit, or the one it leaves the air along
-    let (ray, hit) = match &scene.atmosphere {
-        Some(air) if branch.media.top().is_none() => {
-            super::curved::intersect(scene, air, &branch.ray)
+    // Through an atmosphere the ray curves; the straight piece that meets
+    // the hit, or the one it leaves the air along, is shaded as the ray
+    if let Some(air) = &scene.atmosphere {
+        if branch.media.top().is_none() {
+            if air.profile.is_dispersive() && branch.lane.is_none() {
+                return per_wavelength(scene, branch, wl, sampler);
+            }
+            sampler.rays += 1;
+            let lane = branch.lane.unwrap_or(0) as usize;
+            let path = super::curved::intersect(scene, air, &branch.ray, wl.lambda[lane] as f64);
+            let transmittance = (-path.optical_depth).exp() as f32;
+            if path.ground {
+                return air.ground.sample(wl) * transmittance;
+            }
+            return shade(scene, branch, &path.ray, path.hit, wl, sampler) * transmittance;
         }
-        _ => (
-            branch.ray,
-            scene.accel.intersect(&branch.ray, 0.0, f32::INFINITY),
-        ),
+    }
+    sampler.rays += 1;
+    let hit = scene.accel.intersect(&branch.ray, 0.0, f32::INFINITY);
+    shade(scene, branch, &branch.ray, hit, wl, sampler)
+}
+
+/// A branch through a dispersive atmosphere, where every wavelength bends
+/// its own way: split into one single-wavelength branch per wavelength, or
+/// (`dispersion = "terminate"`) only the hero's, carrying 4 times its
+/// weight — the rule of a dispersive refraction.
+fn per_wavelength(
+    scene: &Scene,
+    branch: &Branch,
+    wl: &SampledWavelengths,
+    sampler: &mut Sampler,
+) -> SampledSpectrum {
+    let one = |i: usize, weight: SampledSpectrum, sampler: &mut Sampler| {
+        let child = Branch {
+            throughput: branch.throughput * weight,
+            lane: Some(i as u8),
+            ..*branch
+        };
+        weight * radiance(scene, &child, wl, sampler)
     };
-    let ray = &ray;
+    match scene.settings.whitted.dispersion {
+        Dispersion::Split => (0..N_WAVELENGTHS)
+            .map(|i| one(i, SampledSpectrum::lane(i), sampler))
+            .fold(SampledSpectrum::ZERO, |a, b| a + b),
+        Dispersion::Terminate => one(0, SampledSpectrum::lane(0) * N_WAVELENGTHS as f32, sampler),
+    }
+}
+
+/// The radiance arriving along `ray` (the branch's ray, or the last chord
+/// of its curve) that meets `hit`, or nothing.
+fn shade(
+    scene: &Scene,
+    branch: &Branch,
+    ray: &Ray,
+    hit: Option<Hit>,
+    wl: &SampledWavelengths,
+    sampler: &mut Sampler,
+) -> SampledSpectrum {
     let Some(hit) = hit else {
         // Leaving the scene inside an absorbing medium, nothing arrives.
         let sigma = medium_sigma_a(scene, branch.media.top(), wl);

@@ -12,14 +12,23 @@
 //! for comparison: the medium cut into horizontal layers of constant index,
 //! Snell's law (or total internal reflection) at every boundary.
 //!
-//! Profiles are vertical (n depends on the height y alone, the mirage case):
-//! then the horizontal part of T is conserved exactly (the ray equation's
-//! x and z components have ∂n/∂x = ∂n/∂z = 0), which is Snell's law
-//! n cos(elevation) = const for a stratified medium, and the tests check it.
+//! Profiles give n as a function of a height: over flat ground the height
+//! is y (the mirage case), and the horizontal part of T is conserved
+//! exactly (the ray equation's x and z components have ∂n/∂x = ∂n/∂z = 0),
+//! which is Snell's law n cos(elevation) = const for a stratified medium;
+//! over a planet it is the distance from its centre less its radius, and
+//! n |r × dr/ds| is conserved (Bouguer's formula, Born & Wolf §3.2.1,
+//! eq. 15). The tests check both. Air's own profile ([`IndexProfile::Air`])
+//! depends on the wavelength too: each wavelength follows its own curve.
 //! Everything is f64: a kilometre of ray bent by 10⁻⁴ per metre has to
 //! keep millimetres.
 
+use super::air::AirColumn;
 use glam::DVec3;
+
+/// The wavelength at which [`IndexProfile::n`] and [`IndexProfile::dn_dy`]
+/// evaluate a dispersive profile (for checks and reports), nm.
+pub const REFERENCE_LAMBDA_NM: f64 = 550.0;
 
 /// How the index varies with the height y (metres).
 #[derive(Clone, Debug, PartialEq)]
@@ -80,6 +89,15 @@ pub enum IndexProfile {
         /// n at each height.
         values: Vec<f64>,
     },
+    /// Dry air of a temperature profile in hydrostatic equilibrium, n(h, λ)
+    /// from Ciddor's standard air scaled by density ([`super::air`]), with
+    /// Rayleigh extinction along the ray if `rayleigh`.
+    Air {
+        /// Temperature and pressure with height.
+        column: Box<AirColumn>,
+        /// Whether rays lose light to Rayleigh scattering.
+        rayleigh: bool,
+    },
 }
 
 /// The table interval [h_i, h_{i+1}] that holds `y` (clamped to the ends)
@@ -95,7 +113,41 @@ fn table_at(heights: &[f64], y: f64) -> (usize, f64) {
 }
 
 impl IndexProfile {
-    /// n at height `y`.
+    /// Whether n depends on the wavelength (then each wavelength follows its
+    /// own curve).
+    pub fn is_dispersive(&self) -> bool {
+        matches!(self, IndexProfile::Air { .. })
+    }
+
+    /// n at height `h` and wavelength `lambda_nm`.
+    pub fn n_at(&self, h: f64, lambda_nm: f64) -> f64 {
+        match self {
+            IndexProfile::Air { column, .. } => 1.0 + column.refractivity(h, lambda_nm),
+            _ => self.n(h),
+        }
+    }
+
+    /// dn/dh at height `h` and wavelength `lambda_nm`, m⁻¹.
+    pub fn dn_dh_at(&self, h: f64, lambda_nm: f64) -> f64 {
+        match self {
+            IndexProfile::Air { column, .. } => column.d_refractivity_dh(h, lambda_nm),
+            _ => self.dn_dy(h),
+        }
+    }
+
+    /// The extinction coefficient at height `h` and wavelength `lambda_nm`,
+    /// m⁻¹: Rayleigh scattering of an air profile that asks for it, else 0.
+    pub fn extinction_per_m(&self, h: f64, lambda_nm: f64) -> f64 {
+        match self {
+            IndexProfile::Air {
+                column,
+                rayleigh: true,
+            } => column.rayleigh_extinction_per_m(h, lambda_nm),
+            _ => 0.0,
+        }
+    }
+
+    /// n at height `y` (a dispersive profile at [`REFERENCE_LAMBDA_NM`]).
     pub fn n(&self, y: f64) -> f64 {
         match *self {
             IndexProfile::Linear { n0, y0, gradient } => n0 + gradient * (y - y0),
@@ -119,10 +171,12 @@ impl IndexProfile {
                 let (i, f) = table_at(heights, y);
                 values[i] + f * (values[i + 1] - values[i])
             }
+            IndexProfile::Air { .. } => self.n_at(y, REFERENCE_LAMBDA_NM),
         }
     }
 
-    /// dn/dy at height `y`, m⁻¹.
+    /// dn/dy at height `y`, m⁻¹ (a dispersive profile at
+    /// [`REFERENCE_LAMBDA_NM`]).
     pub fn dn_dy(&self, y: f64) -> f64 {
         match *self {
             IndexProfile::Linear { gradient, .. } => gradient,
@@ -153,7 +207,116 @@ impl IndexProfile {
                 let (i, _) = table_at(heights, y);
                 (values[i + 1] - values[i]) / (heights[i + 1] - heights[i])
             }
+            IndexProfile::Air { .. } => self.dn_dh_at(y, REFERENCE_LAMBDA_NM),
         }
+    }
+}
+
+/// What a profile's height is measured from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Stratification {
+    /// Flat ground: the height is y.
+    Flat,
+    /// A planet: the height is the distance from `center` less `radius`,
+    /// and the surface, height 0, is solid.
+    Spherical {
+        /// The planet's centre, m.
+        center: DVec3,
+        /// Its radius, m.
+        radius: f64,
+    },
+}
+
+impl Stratification {
+    /// The height of `p`, m.
+    #[inline]
+    pub fn height(&self, p: DVec3) -> f64 {
+        match *self {
+            Stratification::Flat => p.y,
+            Stratification::Spherical { center, radius } => (p - center).length() - radius,
+        }
+    }
+
+    /// The unit vector up at `p` (the direction in which the height grows).
+    #[inline]
+    pub fn up(&self, p: DVec3) -> DVec3 {
+        match *self {
+            Stratification::Flat => DVec3::Y,
+            Stratification::Spherical { center, .. } => (p - center).normalize(),
+        }
+    }
+}
+
+/// An index of refraction through space, as the integrators see it.
+pub trait IndexField {
+    /// n and ∇n (m⁻¹) at `p`.
+    fn n_grad(&self, p: DVec3) -> (f64, DVec3);
+    /// n at height `h` (for the layered model, whose layers are flat).
+    fn n_height(&self, h: f64) -> f64;
+}
+
+/// A bare profile is a field over flat ground, the same at every
+/// wavelength ([`REFERENCE_LAMBDA_NM`] for a dispersive one).
+impl IndexField for IndexProfile {
+    #[inline]
+    fn n_grad(&self, p: DVec3) -> (f64, DVec3) {
+        (self.n(p.y), DVec3::new(0.0, self.dn_dy(p.y), 0.0))
+    }
+
+    fn n_height(&self, h: f64) -> f64 {
+        self.n(h)
+    }
+}
+
+/// A profile over its ground at one wavelength.
+#[derive(Clone, Copy, Debug)]
+pub struct Field<'a> {
+    /// n(h, λ).
+    pub profile: &'a IndexProfile,
+    /// How the height is measured.
+    pub shape: Stratification,
+    /// The wavelength, nm.
+    pub lambda_nm: f64,
+    /// For an air profile, n_s − 1 of standard air at `lambda_nm` (worked
+    /// out once per ray, not per step).
+    standard_refractivity: f64,
+}
+
+impl<'a> Field<'a> {
+    /// `profile` over `shape` at `lambda_nm`.
+    pub fn new(profile: &'a IndexProfile, shape: Stratification, lambda_nm: f64) -> Self {
+        let standard_refractivity = match profile {
+            IndexProfile::Air { .. } => super::air::standard_refractivity(lambda_nm),
+            _ => 0.0,
+        };
+        Self {
+            profile,
+            shape,
+            lambda_nm,
+            standard_refractivity,
+        }
+    }
+}
+
+impl IndexField for Field<'_> {
+    #[inline]
+    fn n_grad(&self, p: DVec3) -> (f64, DVec3) {
+        let h = self.shape.height(p);
+        let (n, dn_dh) = match self.profile {
+            IndexProfile::Air { column, .. } => {
+                let (ratio, slope) = column.density_ratio(h);
+                (
+                    1.0 + self.standard_refractivity * ratio,
+                    self.standard_refractivity * slope,
+                )
+            }
+            profile => (profile.n(h), profile.dn_dy(h)),
+        };
+        (n, dn_dh * self.shape.up(p))
+    }
+
+    fn n_height(&self, h: f64) -> f64 {
+        self.profile.n_at(h, self.lambda_nm)
     }
 }
 
@@ -176,8 +339,10 @@ pub enum Curve {
 /// and how rays through it are followed.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Atmosphere {
-    /// n(y).
+    /// n(h, λ).
     pub profile: IndexProfile,
+    /// Flat ground or a planet.
+    pub shape: Stratification,
     /// The integrator.
     pub curve: Curve,
     /// Above this height, going up, rays go straight (the index is taken
@@ -185,30 +350,37 @@ pub struct Atmosphere {
     pub top: f64,
     /// Rays go straight after this much curved path, m.
     pub max_length: f64,
+    /// Radiance of the planet's surface where a ray meets it (with
+    /// [`Stratification::Spherical`]).
+    pub ground: crate::spectrum::Spectrum,
 }
 
 impl Atmosphere {
-    /// Follows the ray from `start`, calling `visit(from, to)` for every
-    /// straight piece, until `visit` returns `false`, the ray climbs above
-    /// [`Atmosphere::top`], or it has gone [`Atmosphere::max_length`].
-    /// Returns the last state, from which the ray continues straight.
+    /// Follows the ray from `start` at wavelength `lambda_nm`, calling
+    /// `visit(from, to)` for every straight piece, until `visit` returns
+    /// `false`, the ray climbs above [`Atmosphere::top`], or it has gone
+    /// [`Atmosphere::max_length`]. Returns the last state, from which the
+    /// ray continues straight.
     pub fn trace(
         &self,
         start: RayState,
+        lambda_nm: f64,
         mut visit: impl FnMut(&RayState, &RayState) -> bool,
     ) -> RayState {
-        let top = self.top;
-        let mut go_on =
-            |a: &RayState, b: &RayState| visit(a, b) && !(b.p.y > top && b.dir.y >= 0.0);
-        if start.p.y > top && start.dir.y >= 0.0 {
+        let (top, shape) = (self.top, self.shape);
+        let leaving =
+            move |s: &RayState| shape.height(s.p) > top && s.dir.dot(shape.up(s.p)) >= 0.0;
+        let mut go_on = |a: &RayState, b: &RayState| visit(a, b) && !leaving(b);
+        if leaving(&start) {
             return start;
         }
+        let field = Field::new(&self.profile, shape, lambda_nm);
         match self.curve {
             Curve::Adaptive { tolerance } => {
-                trace_adaptive(&self.profile, start, self.max_length, tolerance, &mut go_on).0
+                trace_adaptive(&field, start, self.max_length, tolerance, &mut go_on).0
             }
             Curve::Layered { layer } => {
-                trace_layered(&self.profile, start, self.max_length, layer, &mut go_on)
+                trace_layered(&field, start, self.max_length, layer, &mut go_on)
             }
         }
     }
@@ -235,8 +407,9 @@ pub struct TraceStats {
 
 /// The right-hand side of the ray equation for the state (r, T).
 #[inline]
-fn derivative(profile: &IndexProfile, p: DVec3, t: DVec3) -> (DVec3, DVec3) {
-    (t / profile.n(p.y), DVec3::new(0.0, profile.dn_dy(p.y), 0.0))
+fn derivative(field: &impl IndexField, p: DVec3, t: DVec3) -> (DVec3, DVec3) {
+    let (n, grad) = field.n_grad(p);
+    (t / n, grad)
 }
 
 // Dormand–Prince 5(4) coefficients (Hairer, Nørsett & Wanner, Table 5.2);
@@ -292,7 +465,7 @@ const B4: [f64; 7] = [
 ///
 /// Returns the last state and the step counts.
 pub fn trace_adaptive(
-    profile: &IndexProfile,
+    field: &impl IndexField,
     start: RayState,
     max_length: f64,
     tol: f64,
@@ -300,7 +473,7 @@ pub fn trace_adaptive(
 ) -> (RayState, TraceStats) {
     let mut stats = TraceStats::default();
     let mut p = start.p;
-    let mut t = start.dir.normalize() * profile.n(start.p.y);
+    let mut t = start.dir.normalize() * field.n_grad(start.p).0;
     let mut s = 0.0;
     // A first step of a metre, corrected by the controller at once
     let mut h: f64 = 1.0f64.min(max_length);
@@ -315,7 +488,7 @@ pub fn trace_adaptive(
                 dp += A[stage][j] * kp[j];
                 dt += A[stage][j] * kt[j];
             }
-            (kp[stage], kt[stage]) = derivative(profile, p + h * dp, t + h * dt);
+            (kp[stage], kt[stage]) = derivative(field, p + h * dp, t + h * dt);
         }
         let (mut p5, mut t5, mut p4) = (p, t, p);
         for stage in 0..7 {
@@ -376,7 +549,7 @@ pub fn trace_adaptive(
 /// `visit` gets every straight segment, as in [`trace_adaptive`]. Stops
 /// after `max_length` metres.
 pub fn trace_layered(
-    profile: &IndexProfile,
+    field: &impl IndexField,
     start: RayState,
     max_length: f64,
     layer: f64,
@@ -387,7 +560,7 @@ pub fn trace_layered(
         dir: start.dir.normalize(),
     };
     let layer_of = |y: f64| (y / layer).floor();
-    let n_of = |k: f64| profile.n((k + 0.5) * layer);
+    let n_of = |k: f64| field.n_height((k + 0.5) * layer);
     let mut k = layer_of(state.p.y);
     let mut s = 0.0;
     while s < max_length {
@@ -445,234 +618,4 @@ pub fn parabola_height(n_start: f64, k: f64, start: RayState, x: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A hot road: n² grows with height (the air is coolest on top), so a
-    /// ray launched slightly downwards turns up again: the inferior mirage.
-    /// n ≈ 1.000 27 at ground level, dn/dy ≈ 1.5e-5 m⁻¹ over the hot layer
-    /// (a few kelvin per metre; Edlén's dn/dT ≈ −1e-6 K⁻¹).
-    fn road() -> (IndexProfile, f64, f64) {
-        let n0: f64 = 1.000_27;
-        let k = 2.0 * n0 * 1.5e-5;
-        (IndexProfile::LinearSquared { n0, y0: 0.0, k }, n0, k)
-    }
-
-    fn launch(elevation_deg: f64) -> RayState {
-        let e = elevation_deg.to_radians();
-        RayState {
-            p: DVec3::new(0.0, 1.5, 0.0),
-            dir: DVec3::new(e.cos(), e.sin(), 0.0),
-        }
-    }
-
-    #[test]
-    fn an_adaptive_ray_follows_the_exact_parabola() {
-        // 1 km through the road's air at a tolerance of 1e-6 m per step: the
-        // ray dips, turns at the parabola's vertex and climbs, on the closed
-        // form to 1e-6 m at every step's end
-        let (profile, _, k) = road();
-        let start = launch(-0.25);
-        let n_start = profile.n(start.p.y);
-        let t = start.dir * n_start;
-        // The vertex: dy/dτ = Ty + (k/2)τ = 0 at τ* = −2Ty/k, y* = y0 − Ty²/k
-        let tau = -2.0 * t.y / k;
-        let (x_vertex, y_vertex) = (t.x * tau, 1.5 - t.y * t.y / k);
-        assert!(y_vertex > 0.0 && x_vertex < 1000.0);
-        let (mut worst, mut turned_at) = (0.0f64, None);
-        let (end, stats) = trace_adaptive(&profile, start, 1000.0, 1e-6, |from, to| {
-            let exact = parabola_height(n_start, k, start, to.p.x);
-            worst = worst.max((to.p.y - exact).abs());
-            if from.dir.y < 0.0 && to.dir.y >= 0.0 {
-                turned_at = Some((from.p.x, to.p.x));
-            }
-            true
-        });
-        assert!(worst < 1e-6, "{worst} m after {stats:?}");
-        let (a, b) = turned_at.expect("the ray turns up");
-        assert!(
-            a <= x_vertex && x_vertex <= b,
-            "vertex at {x_vertex} m, turned in [{a}, {b}]"
-        );
-        assert!(end.dir.y > 0.0 && end.p.y > 1.5);
-    }
-
-    #[test]
-    fn the_adaptive_ray_converges_as_its_tolerance_shrinks() {
-        // A thin layer of steep gradient (no closed form): n falls with
-        // height by 1.9e-4 per metre at the ground, decaying over 1.5 m; a
-        // ray launched 1° up from 1.5 m, its end point after 300 m of arc
-        // against a run at 1e-12 m per step (measured: 5e-4, 1e-5, 2e-8,
-        // 1e-9 m at the four tolerances)
-        let profile = IndexProfile::Exponential {
-            n_inf: 1.0,
-            delta: 2.9e-4,
-            y0: 0.0,
-            scale_height: 1.5,
-        };
-        let start = launch(1.0);
-        let end = |tol| trace_adaptive(&profile, start, 300.0, tol, |_, _| true).0.p;
-        let reference = end(1e-12);
-        let errors: Vec<f64> = [1e-2, 1e-4, 1e-6, 1e-8]
-            .iter()
-            .map(|&tol| (end(tol) - reference).length())
-            .collect();
-        for w in errors.windows(2) {
-            assert!(w[1] < w[0], "{errors:?}");
-        }
-        assert!(errors[3] < 1e-6, "{errors:?}");
-    }
-
-    #[test]
-    fn dn_dy_is_the_derivative_of_n() {
-        let profiles = [
-            IndexProfile::Linear {
-                n0: 1.0003,
-                y0: 1.0,
-                gradient: -4e-6,
-            },
-            IndexProfile::LinearSquared {
-                n0: 1.0003,
-                y0: 0.0,
-                k: 3e-5,
-            },
-            IndexProfile::Exponential {
-                n_inf: 1.0,
-                delta: 2.9e-4,
-                y0: 0.0,
-                scale_height: 8000.0,
-            },
-            IndexProfile::Inversion {
-                n_below: 1.00029,
-                n_above: 1.00028,
-                height: 30.0,
-                width: 3.0,
-            },
-        ];
-        for p in &profiles {
-            for y in [0.0, 1.0, 25.0, 30.0, 33.0, 500.0] {
-                let h = 1e-3;
-                let numeric = (p.n(y + h) - p.n(y - h)) / (2.0 * h);
-                assert!(
-                    (p.dn_dy(y) - numeric).abs() < 1e-12,
-                    "{p:?} at {y}: {}",
-                    p.dn_dy(y)
-                );
-            }
-        }
-    }
-
-    #[test]
-    fn a_tabulated_profile_is_linear_between_its_points() {
-        let table = IndexProfile::Tabulated {
-            heights: vec![0.0, 10.0, 30.0],
-            values: vec![1.0003, 1.0002, 1.0001],
-        };
-        assert!((table.n(5.0) - 1.00025).abs() < 1e-15);
-        assert!((table.n(20.0) - 1.00015).abs() < 1e-15);
-        // Constant beyond the ends, where n is flat
-        assert_eq!((table.n(-3.0), table.n(99.0)), (1.0003, 1.0001));
-        assert_eq!((table.dn_dy(-3.0), table.dn_dy(99.0)), (0.0, 0.0));
-        assert!((table.dn_dy(25.0) + 5e-6).abs() < 1e-18);
-        // A table of a linear profile traces the linear profile's ray
-        let linear = IndexProfile::Linear {
-            n0: 1.0003,
-            y0: 0.0,
-            gradient: -1e-5,
-        };
-        let sampled = IndexProfile::Tabulated {
-            heights: vec![-100.0, 0.0, 100.0],
-            values: vec![linear.n(-100.0), linear.n(0.0), linear.n(100.0)],
-        };
-        let start = launch(0.3);
-        let a = trace_adaptive(&linear, start, 3000.0, 1e-9, |_, _| true).0;
-        let b = trace_adaptive(&sampled, start, 3000.0, 1e-9, |_, _| true).0;
-        assert!((a.p - b.p).length() < 1e-6, "{:?} {:?}", a.p, b.p);
-    }
-
-    #[test]
-    fn an_inversion_layer_ducts_rays_under_its_critical_angle() {
-        // Cold air below 30 m, warmer above (Δn = 1e-5, about 11 K): a ray
-        // from 2 m climbing at less than θ_c, cos θ_c = n_above/n(2 m),
-        // turns under the layer and comes back down; a steeper one escapes
-        let profile = IndexProfile::Inversion {
-            n_below: 1.000_29,
-            n_above: 1.000_28,
-            height: 30.0,
-            width: 3.0,
-        };
-        let critical = (1.000_28 / profile.n(2.0)).acos().to_degrees();
-        for (factor, ducted) in [(0.9, true), (0.98, true), (1.02, false), (1.2, false)] {
-            let mut start = launch(critical * factor);
-            start.p.y = 2.0;
-            let (end, _) = trace_adaptive(&profile, start, 40_000.0, 1e-6, |_, to| to.p.y > 0.0);
-            if ducted {
-                assert!(end.p.y <= 0.0 && end.dir.y < 0.0, "{factor}: {end:?}");
-            } else {
-                assert!(end.p.y > 40.0 && end.dir.y > 0.0, "{factor}: {end:?}");
-            }
-        }
-    }
-
-    #[test]
-    fn snells_invariant_is_kept_in_a_stratified_medium() {
-        // n cos(elevation) = n · dir_x is the same all along the ray, for
-        // the integrated path and for the layered model
-        let profile = IndexProfile::Linear {
-            n0: 1.000_29,
-            y0: 0.0,
-            gradient: -4e-6,
-        };
-        let start = launch(3.0);
-        let invariant = profile.n(start.p.y) * start.dir.x;
-        let mut worst: f64 = 0.0;
-        trace_adaptive(&profile, start, 2000.0, 1e-8, |_, to| {
-            worst = worst.max((profile.n(to.p.y) * to.dir.x - invariant).abs());
-            true
-        });
-        assert!(worst < 1e-12, "adaptive: {worst}");
-        let mut worst_layered: f64 = 0.0;
-        let layer = 0.5;
-        trace_layered(&profile, start, 2000.0, layer, |from, _| {
-            let k = (from.p.y / layer).floor();
-            let n = profile.n((k + 0.5) * layer);
-            // At the start the ray is inside its first layer with its own
-            // direction; the invariant there uses that layer's index
-            worst_layered = worst_layered.max((n * from.dir.x - invariant).abs());
-            true
-        });
-        // The layered model uses each layer's mid-height index, so its
-        // invariant is the first layer's: off by at most half a layer's
-        // change in n (|g| · layer / 2 = 1e-6)
-        assert!(worst_layered < 1.1e-6, "layered: {worst_layered}");
-    }
-
-    #[test]
-    fn thinner_layers_approach_the_integrated_ray() {
-        let (profile, ..) = road();
-        let start = launch(-0.25);
-        let (end, _) = trace_adaptive(&profile, start, 800.0, 1e-10, |_, _| true);
-        let errors: Vec<f64> = [0.2, 0.02, 0.002]
-            .iter()
-            .map(|&layer| {
-                // Compare heights where the exact ray ends
-                let mut y_at = f64::NAN;
-                trace_layered(&profile, start, 900.0, layer, |from, to| {
-                    if from.p.x <= end.p.x && to.p.x >= end.p.x {
-                        let f = (end.p.x - from.p.x) / (to.p.x - from.p.x);
-                        y_at = from.p.y + f * (to.p.y - from.p.y);
-                    }
-                    true
-                });
-                (y_at - end.p.y).abs()
-            })
-            .collect();
-        for w in errors.windows(2) {
-            assert!(w[1] < w[0], "{errors:?}");
-        }
-        // Measured 0.79, 0.48, 0.048 m: the layered ray turns by total
-        // reflection at a boundary up to a layer away from the smooth
-        // turning height, which converges slowly
-        assert!(errors[2] < errors[0] / 4.0, "{errors:?}");
-    }
-}
+mod tests;

@@ -4,6 +4,7 @@
 //! Directions follow DESIGN.md §3: `wo` points from the surface towards the
 //! viewer, `wi` towards the light or the sampled direction, both unit vectors.
 
+pub mod air;
 pub mod beer;
 pub mod black_hole;
 pub mod complex;

@@ -5,7 +5,7 @@ use super::error::{BuildError, KeyPath};
 use super::format::*;
 use super::{
     Background, CausticSettings, Dispersion, Integrator, Light, RenderSettings, Scene, SceneSphere,
-    StarField, Surface, WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
+    StarField, Sun, Surface, WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
 };
 use crate::geometry::{self, Accel, Camera, Filter, GeometryError, Primitive, Transform};
 use crate::material::{CoatedBase, Material};
@@ -38,7 +38,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
     let atmosphere = file
         .atmosphere
         .as_ref()
-        .map(|a| atmosphere(a, &settings, &root.key("atmosphere")))
+        .map(|a| atmosphere(a, &settings, ctx, &root.key("atmosphere")))
         .transpose()?;
     let black_hole = file
         .black_hole
@@ -632,9 +632,11 @@ fn opt_spectrum(
 fn atmosphere(
     a: &AtmosphereDef,
     settings: &RenderSettings,
+    ctx: &Context,
     path: &KeyPath,
 ) -> Result<crate::optics::gradient::Atmosphere> {
-    use crate::optics::gradient::{Atmosphere, Curve, IndexProfile};
+    use crate::optics::air::AirColumn;
+    use crate::optics::gradient::{Atmosphere, Curve, IndexProfile, Stratification};
     if settings.integrator != Integrator::Whitted || settings.caustics.is_some() {
         return Err(BuildError::new(
             path,
@@ -716,6 +718,47 @@ fn atmosphere(
                     .collect::<Result<Vec<_>>>()?,
             }
         }
+        ProfileDef::Air {
+            preset,
+            temperature,
+            pressure_pa,
+            rayleigh,
+        } => {
+            let at = |key: &str| path.key("profile").key(key);
+            let column = match (preset, temperature) {
+                (Some(AirPresetDef::UsStandard1976), None) => {
+                    if pressure_pa.is_some() {
+                        return Err(BuildError::new(
+                            &at("pressure_pa"),
+                            "is for a temperature profile; the preset has its own pressure",
+                        ));
+                    }
+                    AirColumn::us_standard_1976()
+                }
+                (None, Some(points)) => {
+                    let pairs: Vec<(f64, f64)> = points.iter().map(|p| (p[0], p[1])).collect();
+                    AirColumn::new(&pairs, pressure_pa.unwrap_or(101_325.0))
+                        .map_err(|e| BuildError::new(&at("temperature"), e))?
+                }
+                (Some(_), Some(_)) => {
+                    return Err(BuildError::new(
+                        &at("temperature"),
+                        "give a preset or a temperature profile, not both",
+                    ))
+                }
+                (None, None) => {
+                    return Err(BuildError::new(
+                        &path.key("profile"),
+                        "an air profile needs preset = \"us_standard_1976\" or temperature = \
+                         [[height_m, temperature_k], ...]",
+                    ))
+                }
+            };
+            IndexProfile::Air {
+                column: Box::new(column),
+                rayleigh: rayleigh.unwrap_or(true),
+            }
+        }
     };
     let top = positive(a.top_m, 100.0, "top_m")?;
     // The index must be a refractive index (≥ 1 - a little: n < 1 only
@@ -754,13 +797,44 @@ fn atmosphere(
             }
         }
     };
+    let shape = match a.planet_radius_m {
+        None => {
+            if a.ground.is_some() {
+                return Err(BuildError::new(
+                    &path.key("ground"),
+                    "is the radiance of a planet's surface: it needs planet_radius_m (over \
+                     flat ground, the ground is an object)",
+                ));
+            }
+            Stratification::Flat
+        }
+        Some(r) => {
+            let radius = positive(Some(r), 0.0, "planet_radius_m")?;
+            if matches!(curve, Curve::Layered { .. }) {
+                return Err(BuildError::new(
+                    &path.key("curve"),
+                    "the layered curve has flat layers: over a planet use curve = \"adaptive\"",
+                ));
+            }
+            Stratification::Spherical {
+                center: glam::DVec3::new(0.0, -radius, 0.0),
+                radius,
+            }
+        }
+    };
     Ok(Atmosphere {
         profile,
+        shape,
         curve,
         top,
         max_length: positive(a.max_length_m, 10_000.0, "max_length_m")?,
+        ground: opt_spectrum(&a.ground, 0.0, Role::Emission, ctx, &path.key("ground"))?,
     })
 }
+
+/// The Sun's angular radius from 1 au, degrees: asin(R☉/au) with the IAU
+/// 2015 nominal R☉ = 695 700 km (Resolution B3) and au = 149 597 870.7 km.
+const SUN_RADIUS_DEG: f64 = 0.26645;
 
 fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result<Background> {
     let only = |allowed: &[&str]| -> Result<()> {
@@ -769,6 +843,7 @@ fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result<Backgr
             ("zenith", b.zenith.is_some()),
             ("horizon", b.horizon.is_some()),
             ("ground", b.ground.is_some()),
+            ("sun", b.sun.is_some()),
             ("count", b.count.is_some()),
             ("radius_deg", b.radius_deg.is_some()),
             ("brightness", b.brightness.is_some()),
@@ -802,11 +877,35 @@ fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result<Backgr
             )?))
         }
         BackgroundKind::Sky => {
-            only(&["zenith", "horizon", "ground"])?;
+            only(&["zenith", "horizon", "ground", "sun"])?;
+            let sun = match &b.sun {
+                None => None,
+                Some(s) => {
+                    let at = path.key("sun");
+                    let radius_deg = positive_f64(
+                        s.radius_deg.unwrap_or(SUN_RADIUS_DEG),
+                        &at.key("radius_deg"),
+                    )?;
+                    if radius_deg >= 90.0 {
+                        return Err(BuildError::new(
+                            &at.key("radius_deg"),
+                            format!("must be below 90°, got {radius_deg}"),
+                        ));
+                    }
+                    Some(Sun {
+                        direction: unit(&s.direction, &at.key("direction"))?
+                            .as_dvec3()
+                            .normalize(),
+                        cos_radius: radius_deg.to_radians().cos(),
+                        radiance: spectrum(&s.spectrum, e, ctx, &at.key("spectrum"))?,
+                    })
+                }
+            };
             Ok(Background::Sky {
                 zenith: opt_spectrum(&b.zenith, 0.0, e, ctx, &path.key("zenith"))?,
                 horizon: opt_spectrum(&b.horizon, 0.0, e, ctx, &path.key("horizon"))?,
                 ground: opt_spectrum(&b.ground, 0.0, e, ctx, &path.key("ground"))?,
+                sun,
             })
         }
         BackgroundKind::Stars => {

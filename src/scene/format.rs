@@ -387,6 +387,11 @@ pub struct AtmosphereDef {
     pub top_m: Option<f64>,
     /// Rays go straight after this much curved path, m.
     pub max_length_m: Option<f64>,
+    /// The radius of a planet under the air, m: heights are then measured
+    /// from its surface, whose centre is straight below the origin.
+    pub planet_radius_m: Option<f64>,
+    /// Radiance of the planet's surface.
+    pub ground: Option<SpectrumDef>,
 }
 
 /// `profile = { type = ... }`: n as a function of the height y.
@@ -441,6 +446,27 @@ pub enum ProfileDef {
         /// n at each height.
         n: Vec<f64>,
     },
+    /// Dry air: n(h, λ) from a temperature profile in hydrostatic
+    /// equilibrium and Ciddor's standard air.
+    Air {
+        /// `"us_standard_1976"`, or none with `temperature`.
+        preset: Option<AirPresetDef>,
+        /// [height m, temperature K] points, linear between them.
+        temperature: Option<Vec<[f64; 2]>>,
+        /// Pressure at the first point, Pa (default 101 325).
+        pressure_pa: Option<f64>,
+        /// Rayleigh extinction along rays (default true).
+        rayleigh: Option<bool>,
+    },
+}
+
+/// A named air column.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum AirPresetDef {
+    /// U.S. Standard Atmosphere, 1976.
+    #[serde(rename = "us_standard_1976")]
+    UsStandard1976,
 }
 
 /// `[black_hole]`.
@@ -501,6 +527,8 @@ pub struct BackgroundDef {
     pub horizon: Option<SpectrumDef>,
     /// Radiance of the ground below the horizon.
     pub ground: Option<SpectrumDef>,
+    /// Sky: a sun disc.
+    pub sun: Option<SunDef>,
     /// Stars: about how many over the whole sky.
     pub count: Option<i64>,
     /// Stars: angular radius of a star, degrees.
@@ -509,6 +537,18 @@ pub struct BackgroundDef {
     pub brightness: Option<f64>,
     /// Stars: seed of their places, colours and fluxes.
     pub seed: Option<i64>,
+}
+
+/// `sun = { ... }` of a sky: a disc of uniform radiance.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SunDef {
+    /// Direction towards the sun's centre.
+    pub direction: Vec3Def,
+    /// Angular radius, degrees (default 0.26645, the Sun's from 1 au).
+    pub radius_deg: Option<f64>,
+    /// Radiance of the disc.
+    pub spectrum: SpectrumDef,
 }
 
 /// The kind of background.

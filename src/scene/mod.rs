@@ -14,7 +14,7 @@ mod light;
 mod serde_place;
 mod stars;
 
-pub use background::Background;
+pub use background::{Background, Sun};
 pub use build::check_resolution;
 pub use error::{BuildError, KeyPath, Location, Locator, SceneError, Seg};
 pub use light::{Emission, Light, LightSample, SceneSphere};
@@ -63,11 +63,16 @@ pub const CURVED_BENCH_SCENE: (&str, &str) = (
 );
 
 /// The other scenes of bent light `newton bench` measures: long ducted
-/// rays over the sea, and geodesics round a black hole.
-pub const BENT_LIGHT_BENCH_SCENES: [(&str, &str); 2] = [
+/// rays over the sea, a ray per wavelength through the Earth's atmosphere,
+/// and geodesics round a black hole.
+pub const BENT_LIGHT_BENCH_SCENES: [(&str, &str); 3] = [
     (
         "mirage-sea (ducted rays)",
         include_str!("../../scenes/mirage-sea.toml"),
+    ),
+    (
+        "green-flash (a curved ray per wavelength)",
+        include_str!("../../scenes/green-flash.toml"),
     ),
     (
         "black-hole (geodesics)",
