@@ -160,3 +160,39 @@ fn the_setting_suns_upper_rim_is_green() {
     let thickness = green.len();
     assert!((4..=30).contains(&thickness), "green band {thickness}″");
 }
+
+#[test]
+fn a_hot_road_from_its_temperatures_bends_each_wavelength_at_its_own_critical_angle() {
+    // The road's air given as temperatures (60 °C at the asphalt, 30 °C at
+    // 0.5 m, 25 °C at 3 m) through Ciddor's air: the invariant n cos θ
+    // gives a critical grazing angle per wavelength, cos θ_c = n(0)/n(h),
+    // and rays from the eye turn before the road at 0.98 θ_c and meet it
+    // at 1.02 θ_c (the ray equation holds the invariant to 1e-12; the
+    // margin covers the chord that meets the road). Blue, with the larger
+    // n − 1, has the larger critical angle.
+    let toml = ROAD.replace(
+        "profile = { type = \"exponential\", n_inf = 1.00027, delta = -1.8e-5, scale_height_m = 0.4 }",
+        "profile = { type = \"air\", temperature = [[0.0, 333.15], [0.5, 303.15], [3.0, 298.15]], rayleigh = false }",
+    );
+    let scene = parse_scene(&toml, "road.toml", Path::new(".")).unwrap();
+    let air = scene.atmosphere.as_ref().unwrap();
+    let critical = |lambda: f64| {
+        let (n_ground, n_eye) = (air.profile.n_at(0.0, lambda), air.profile.n_at(1.5, lambda));
+        (n_ground / n_eye).acos()
+    };
+    let (blue, red) = (critical(450.0), critical(650.0));
+    // About √(2Δn), Δn ≈ (n − 1) ΔT/T = 2.7e-4 · 32/333 ≈ 2.5e-5: 0.41°
+    assert!(
+        blue > red && (0.35..0.45).contains(&red.to_degrees()),
+        "{blue} {red}"
+    );
+    for lambda in [450.0, 650.0] {
+        for (factor, meets_road) in [(0.98, false), (1.02, true)] {
+            let angle = critical(lambda) * factor;
+            let dir = Vec3::new(0.0, -(angle.sin() as f32), -(angle.cos() as f32));
+            let ray = Ray::new(Vec3::new(0.0, 1.5, 0.0), dir);
+            let path = curved::intersect(&scene, air, &ray, lambda);
+            assert_eq!(path.hit.is_some(), meets_road, "{lambda} nm, {factor} θ_c");
+        }
+    }
+}

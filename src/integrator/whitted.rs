@@ -195,30 +195,44 @@ pub fn radiance(
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
-    if let Some(hole) = &scene.black_hole {
-        sampler.rays += 1;
-        return super::lensed::radiance(scene, hole, &branch.ray, wl);
-    }
-    // Through an atmosphere the ray curves; the straight piece that meets
-    // the hit, or the one it leaves the air along, is shaded as the ray
-    if let Some(air) = &scene.atmosphere {
-        if branch.media.top().is_none() {
-            if air.profile.is_dispersive() && branch.lane.is_none() {
-                return per_wavelength(scene, branch, wl, sampler);
-            }
-            sampler.rays += 1;
-            let lane = branch.lane.unwrap_or(0) as usize;
-            let path = super::curved::intersect(scene, air, &branch.ray, wl.lambda[lane] as f64);
-            let transmittance = (-path.optical_depth).exp() as f32;
-            if path.ground {
-                return air.ground.sample(wl) * transmittance;
-            }
-            return shade(scene, branch, &path.ray, path.hit, wl, sampler) * transmittance;
-        }
+    if scene.black_hole.is_some() || (scene.atmosphere.is_some() && branch.media.top().is_none()) {
+        return bent(scene, branch, wl, sampler);
     }
     sampler.rays += 1;
     let hit = scene.accel.intersect(&branch.ray, 0.0, f32::INFINITY);
     shade(scene, branch, &branch.ray, hit, wl, sampler)
+}
+
+/// The radiance along a branch that does not go straight: round a black
+/// hole, or through an atmosphere, where the straight piece that meets the
+/// hit, or the one the ray leaves the air along, is shaded as the ray. Kept
+/// out of [`radiance`] so that straight rays' stack frames stay small (the
+/// tree recurses up to 1024 deep).
+#[inline(never)]
+fn bent(
+    scene: &Scene,
+    branch: &Branch,
+    wl: &SampledWavelengths,
+    sampler: &mut Sampler,
+) -> SampledSpectrum {
+    if let Some(hole) = &scene.black_hole {
+        sampler.rays += 1;
+        return super::lensed::radiance(scene, hole, &branch.ray, wl);
+    }
+    let Some(air) = &scene.atmosphere else {
+        unreachable!("bent rays need a black hole or an atmosphere");
+    };
+    if air.profile.is_dispersive() && branch.lane.is_none() {
+        return per_wavelength(scene, branch, wl, sampler);
+    }
+    sampler.rays += 1;
+    let lane = branch.lane.unwrap_or(0) as usize;
+    let path = super::curved::intersect(scene, air, &branch.ray, wl.lambda[lane] as f64);
+    let transmittance = (-path.optical_depth).exp() as f32;
+    if path.ground {
+        return air.ground.sample(wl) * transmittance;
+    }
+    shade(scene, branch, &path.ray, path.hit, wl, sampler) * transmittance
 }
 
 /// A branch through a dispersive atmosphere, where every wavelength bends
@@ -249,6 +263,7 @@ fn per_wavelength(
 
 /// The radiance arriving along `ray` (the branch's ray, or the last chord
 /// of its curve) that meets `hit`, or nothing.
+#[inline(always)]
 fn shade(
     scene: &Scene,
     branch: &Branch,

@@ -202,31 +202,35 @@ fn snells_invariant_is_kept_in_a_stratified_medium() {
 }
 
 #[test]
-fn thinner_layers_approach_the_integrated_ray() {
-    let (profile, ..) = road();
+fn thinner_layers_approach_the_exact_parabola() {
+    // The layered model against the closed form (Born & Wolf §3.2.1 with
+    // n² linear: a parabola) at 700 m, past the turning point
+    let (profile, _, k) = road();
     let start = launch(-0.25);
-    let (end, _) = trace_adaptive(&profile, start, 800.0, 1e-10, |_, _| true);
+    let x_end = 700.0;
+    let exact = parabola_height(profile.n(start.p.y), k, start, x_end);
     let errors: Vec<f64> = [0.2, 0.02, 0.002]
         .iter()
         .map(|&layer| {
-            // Compare heights where the exact ray ends
             let mut y_at = f64::NAN;
             trace_layered(&profile, start, 900.0, layer, |from, to| {
-                if from.p.x <= end.p.x && to.p.x >= end.p.x {
-                    let f = (end.p.x - from.p.x) / (to.p.x - from.p.x);
+                if from.p.x <= x_end && to.p.x >= x_end {
+                    let f = (x_end - from.p.x) / (to.p.x - from.p.x);
                     y_at = from.p.y + f * (to.p.y - from.p.y);
                 }
                 true
             });
-            (y_at - end.p.y).abs()
+            (y_at - exact).abs()
         })
         .collect();
     for w in errors.windows(2) {
         assert!(w[1] < w[0], "{errors:?}");
     }
-    // Measured 0.79, 0.48, 0.048 m: the layered ray turns by total
-    // reflection at a boundary up to a layer away from the smooth
-    // turning height, which converges slowly
+    // The layered ray turns by total reflection at a boundary up to a
+    // layer away from the smooth turning height, which converges slowly:
+    // measured 0.61, 0.39 and 0.039 m for 0.2 m, 2 cm and 2 mm layers;
+    // 0.1 m and a quarter of the coarsest error allowed
+    assert!(errors[2] < 0.1, "{errors:?}");
     assert!(errors[2] < errors[0] / 4.0, "{errors:?}");
 }
 
