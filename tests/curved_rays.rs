@@ -196,3 +196,35 @@ fn a_hot_road_from_its_temperatures_bends_each_wavelength_at_its_own_critical_an
         }
     }
 }
+
+#[test]
+fn a_vertical_ray_meets_the_rayleigh_optical_depth_of_the_whole_atmosphere() {
+    // Straight up from sea level through scenes/green-flash.toml's air (to
+    // 80 km): τ(λ) = σ(λ) ∫ N dh, against Bodhaine et al. (1999, J. Atmos.
+    // Oceanic Technol. 16, 1854) eq. 30 for 1013.25 hPa at sea level,
+    // τ(λ) = 0.0021520 (1.0455996 − 341.29061 λ⁻² − 0.90230850 λ²) /
+    // (1 + 0.0027059889 λ⁻² − 85.968563 λ²), λ in µm (0.0971 at 550 nm).
+    // Their gravity is a constant 9.79 m/s², the Standard's falls with
+    // height (6e-4 apart, src/optics/air.rs), and the ray's long chords
+    // are integrated in 200 m of height: 2e-3 allowed
+    let scene = parse_scene(
+        &green_flash(-4.0, 0.06667, 4, 4, 1),
+        "g.toml",
+        Path::new("."),
+    )
+    .unwrap();
+    let air = scene.atmosphere.as_ref().unwrap();
+    let ray = Ray::new(Vec3::new(0.0, 0.0, 0.0), Vec3::Y);
+    for lambda_nm in [450.0, 550.0, 650.0] {
+        let path = curved::intersect(&scene, air, &ray, lambda_nm);
+        let l = lambda_nm / 1000.0;
+        let (l2, lm2) = (l * l, 1.0 / (l * l));
+        let bodhaine = 0.0021520 * (1.0455996 - 341.29061 * lm2 - 0.90230850 * l2)
+            / (1.0 + 0.0027059889 * lm2 - 85.968563 * l2);
+        assert!(
+            (path.optical_depth / bodhaine - 1.0).abs() < 2e-3,
+            "{lambda_nm} nm: {} against {bodhaine}",
+            path.optical_depth
+        );
+    }
+}

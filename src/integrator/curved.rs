@@ -16,6 +16,7 @@
 use crate::geometry::{Hit, Ray};
 use crate::optics::gradient::{Atmosphere, RayState, Stratification};
 use crate::scene::Scene;
+use glam::DVec3;
 
 /// Where a curved ray ends.
 pub struct CurvedPath {
@@ -31,6 +32,35 @@ pub struct CurvedPath {
     pub optical_depth: f64,
 }
 
+/// The most height a step of [`chord_integral`] spans, m: the density
+/// changes by e^(±0.2/8.4) ≈ 2.4 % over it, where Simpson's rule is exact
+/// to (0.2/8.4)⁴/180 ≈ 2·10⁻⁹.
+const DENSITY_STEP_M: f64 = 200.0;
+
+/// ∫ f(height) ds along the straight chord from `a` to `b` by the
+/// composite Simpson rule, in steps that span at most [`DENSITY_STEP_M`] of
+/// height (an adaptive step of the ray equation can climb tens of
+/// kilometres where the ray barely bends). The chord spans the difference
+/// of its ends' heights and, over a planet, up to its sagitta L²/8r more
+/// (it dips below the ends where it passes the point nearest the centre).
+fn chord_integral(shape: &Stratification, a: DVec3, b: DVec3, f: impl Fn(f64) -> f64) -> f64 {
+    let length = (b - a).length();
+    let (ha, hb) = (shape.height(a), shape.height(b));
+    let sagitta = match *shape {
+        Stratification::Flat => 0.0,
+        Stratification::Spherical { radius, .. } => length * length / (8.0 * radius),
+    };
+    let half_steps = (((hb - ha).abs() + sagitta) / DENSITY_STEP_M).ceil() as usize;
+    let n = 2 * half_steps.clamp(1, 512);
+    let step = 1.0 / n as f64;
+    let mut sum = f(ha) + f(hb);
+    for i in 1..n {
+        let weight = if i % 2 == 1 { 4.0 } else { 2.0 };
+        sum += weight * f(shape.height(a + (b - a) * (i as f64 * step)));
+    }
+    sum * step / 3.0 * length
+}
+
 /// Follows `ray` at wavelength `lambda_nm` through `atmosphere`.
 pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f64) -> CurvedPath {
     let start = RayState {
@@ -38,7 +68,7 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
         dir: ray.dir.as_dvec3(),
     };
     let planet = matches!(atmosphere.shape, Stratification::Spherical { .. });
-    let extinct = atmosphere.profile.extinction_per_m(0.0, lambda_nm) > 0.0;
+    let rayleigh = atmosphere.profile.rayleigh_at(lambda_nm);
     let mut found = None;
     let mut ground = None;
     let mut optical_depth = 0.0;
@@ -48,11 +78,11 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
         if length == 0.0 {
             return true;
         }
-        if extinct {
-            // The midpoint rule per chord: chords are short against the
-            // kilometres over which the density changes
-            let mid = atmosphere.shape.height(0.5 * (from.p + to.p));
-            optical_depth += atmosphere.profile.extinction_per_m(mid, lambda_nm) * length;
+        if let Some((sigma, column)) = rayleigh {
+            optical_depth += sigma
+                * chord_integral(&atmosphere.shape, from.p, to.p, |h| {
+                    column.number_density_per_m3(h)
+                });
         }
         let chord = Ray::new(from.p.as_vec3(), (d / length).as_vec3());
         if let Some(hit) = scene.accel.intersect(&chord, 0.0, length as f32) {

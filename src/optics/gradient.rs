@@ -135,15 +135,17 @@ impl IndexProfile {
         }
     }
 
-    /// The extinction coefficient at height `h` and wavelength `lambda_nm`,
-    /// m⁻¹: Rayleigh scattering of an air profile that asks for it, else 0.
-    pub fn extinction_per_m(&self, h: f64, lambda_nm: f64) -> f64 {
+    /// For an air profile that scatters: the Rayleigh cross section per
+    /// molecule at `lambda_nm` (m²) and the column, whose number density
+    /// N(h) makes the extinction coefficient β = σ N (m⁻¹). `None` for a
+    /// profile without extinction.
+    pub fn rayleigh_at(&self, lambda_nm: f64) -> Option<(f64, &AirColumn)> {
         match self {
             IndexProfile::Air {
                 column,
                 rayleigh: true,
-            } => column.rayleigh_extinction_per_m(h, lambda_nm),
-            _ => 0.0,
+            } => Some((super::air::rayleigh_cross_section_m2(lambda_nm), column)),
+            _ => None,
         }
     }
 
