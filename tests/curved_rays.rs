@@ -206,7 +206,7 @@ fn a_vertical_ray_meets_the_rayleigh_optical_depth_of_the_whole_atmosphere() {
     // (1 + 0.0027059889 λ⁻² − 85.968563 λ²), λ in µm (0.0971 at 550 nm).
     // Their gravity is a constant 9.79 m/s², the Standard's falls with
     // height (6e-4 apart, src/optics/air.rs), and the ray's long chords
-    // are integrated in 200 m of height: 2e-3 allowed
+    // are integrated in 1 km of height: 2e-3 allowed
     let scene = parse_scene(
         &green_flash(-4.0, 0.06667, 4, 4, 1),
         "g.toml",

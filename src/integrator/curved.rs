@@ -33,9 +33,9 @@ pub struct CurvedPath {
 }
 
 /// The most height a step of [`chord_integral`] spans, m: the density
-/// changes by e^(±0.2/8.4) ≈ 2.4 % over it, where Simpson's rule is exact
-/// to (0.2/8.4)⁴/180 ≈ 2·10⁻⁹.
-const DENSITY_STEP_M: f64 = 200.0;
+/// changes by e^(±1/8.4) ≈ 13 % over it (the scale height near the ground
+/// is 8.4 km), where Simpson's rule is exact to (1/8.4)⁴/180 ≈ 10⁻⁶.
+const DENSITY_STEP_M: f64 = 1000.0;
 
 /// ∫ f(height) ds along the straight chord from `a` to `b` by the
 /// composite Simpson rule, in steps that span at most [`DENSITY_STEP_M`] of
