@@ -228,3 +228,75 @@ fn a_vertical_ray_meets_the_rayleigh_optical_depth_of_the_whole_atmosphere() {
         );
     }
 }
+
+#[test]
+fn shadow_rays_through_air_are_dimmed_and_a_set_sun_is_blocked() {
+    // Over flat ground a slant path through horizontal layers holds 1/sin θ
+    // of the vertical column, exactly: at 30° the optical depth is twice
+    // the vertical one (the Simpson sum is exact to 1e-6 per chord). Over
+    // the planet, light from 1° below the horizontal is behind the Earth
+    // (transmittance 0)
+    use newton::spectrum::SampledWavelengths;
+    let planet = green_flash(-4.0, 0.06667, 4, 4, 1);
+    let flat = planet.replace("planet_radius_m = 6371000.0\n", "").replace(
+        "ground = { type = \"rgb\", rgb = [0.02, 0.03, 0.05] }\n",
+        "",
+    );
+    let wl = SampledWavelengths::sample_visible(0.3);
+    let depth = |toml: &str, elevation_deg: f64| {
+        let scene = parse_scene(toml, "g.toml", Path::new(".")).unwrap();
+        let air = scene.atmosphere.as_ref().unwrap();
+        let e = elevation_deg.to_radians();
+        let wi = Vec3::new(0.0, e.sin() as f32, -(e.cos() as f32));
+        let t = curved::shadow_transmittance(air, Vec3::new(0.0, 1.0, 0.0), wi, f32::INFINITY, &wl);
+        let t: [f32; 4] = t.0.into();
+        t.map(|x| -(x as f64).ln())
+    };
+    let (vertical, slant) = (depth(&flat, 90.0), depth(&flat, 30.0));
+    for i in 0..4 {
+        assert!(
+            (slant[i] / vertical[i] - 2.0).abs() < 1e-5,
+            "{slant:?} {vertical:?}"
+        );
+    }
+    assert!(depth(&planet, -1.0).iter().all(|d| d.is_infinite()));
+    // 1° up, the straight path holds the relative air mass of that
+    // elevation: summed independently in 10 m steps along the line to the
+    // top (80 km) through the column's own N(h), to 1e-4; and close to
+    // Kasten & Young's (Appl. Opt. 28, 4735 (1989)) air mass
+    // 1/(sin h + 0.50572 (h + 6.07995°)^−1.6364) = 26.3 for a refracted
+    // path, which is longer: the straight one holds 25.0, 8 % allowed
+    use newton::optics::air::AirColumn;
+    let (up, grazing) = (depth(&planet, 90.0), depth(&planet, 1.0));
+    let column = AirColumn::us_standard_1976();
+    let (r, e) = (6_371_000.0f64, 1f64.to_radians());
+    // The line from 1 m up, r0 = R + 1 from the centre
+    let r0 = r + 1.0;
+    let height = |s: f64| (r0 * r0 + 2.0 * r0 * s * e.sin() + s * s).sqrt() - r;
+    let mut sum = (0.0, 0.0);
+    let ds = 10.0;
+    let mut along = 0.5 * ds;
+    while height(along) < 80_000.0 {
+        sum.0 += column.number_density_per_m3(height(along)) * ds;
+        along += ds;
+    }
+    let mut h = 1.0 + 0.5 * ds;
+    while h < 80_000.0 {
+        sum.1 += column.number_density_per_m3(h) * ds;
+        h += ds;
+    }
+    let brute_air_mass = sum.0 / sum.1;
+    let h = 1.0f64;
+    let kasten_young = 1.0 / (h.to_radians().sin() + 0.50572 * (h + 6.07995).powf(-1.6364));
+    for i in 0..4 {
+        let air_mass = grazing[i] / up[i];
+        assert!(
+            (air_mass / brute_air_mass - 1.0).abs() < 1e-4,
+            "{air_mass} against {brute_air_mass}"
+        );
+        assert!(
+            (air_mass / kasten_young - 1.0).abs() < 0.08,
+            "{air_mass} against {kasten_young}"
+        );
+    }
+}

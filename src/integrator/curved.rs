@@ -11,12 +11,14 @@
 //! loses light to the profile's extinction (Rayleigh scattering), and over
 //! a planet it ends where it meets the surface. Shadow rays stay straight
 //! (at the bending of a mirage, a few milliradians, a shadow's edge moves
-//! by millimetres per metre).
+//! by millimetres per metre) and are dimmed by the same extinction along
+//! their straight path ([`shadow_transmittance`]).
 
 use crate::geometry::{Hit, Ray};
 use crate::optics::gradient::{Atmosphere, RayState, Stratification};
 use crate::scene::Scene;
-use glam::DVec3;
+use crate::spectrum::{SampledSpectrum, SampledWavelengths};
+use glam::{DVec3, Vec3};
 
 /// Where a curved ray ends.
 pub struct CurvedPath {
@@ -119,4 +121,59 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
         ground: false,
         optical_depth,
     }
+}
+
+/// The transmittance of the air along a shadow ray from `p` in the unit
+/// direction `wi` to a light `distance` away (∞ for a distant light): the
+/// Rayleigh extinction exp(−σ(λ) ∫ N ds) per wavelength, along the straight
+/// segment to the light or to where it leaves the air's top (the stretch
+/// through the scene's objects counts as air, a few metres against
+/// kilometres); 0 where the segment passes through the planet (its light
+/// has set). 1 for profiles without extinction.
+#[inline(never)]
+pub fn shadow_transmittance(
+    atmosphere: &Atmosphere,
+    p: Vec3,
+    wi: Vec3,
+    distance: f32,
+    wl: &SampledWavelengths,
+) -> SampledSpectrum {
+    let lambda: [f32; 4] = wl.lambda.into();
+    let Some((_, column)) = atmosphere.profile.rayleigh_at(lambda[0] as f64) else {
+        return SampledSpectrum::ONE;
+    };
+    let (a, dir) = (p.as_dvec3(), wi.as_dvec3().normalize());
+    let top = atmosphere.top;
+    // How far the segment runs through the air
+    let through_air = match atmosphere.shape {
+        Stratification::Flat if dir.y > 0.0 => ((top - a.y) / dir.y).max(0.0),
+        Stratification::Flat => f64::INFINITY,
+        Stratification::Spherical { center, radius } => {
+            // Blocked by the planet if the line meets its sphere ahead
+            let o = a - center;
+            let b = o.dot(dir);
+            let nearest = o - b * dir;
+            if b < 0.0 && nearest.length_squared() < radius * radius {
+                let along = -b - (radius * radius - nearest.length_squared()).sqrt();
+                if along > 0.0 && along < distance as f64 {
+                    return SampledSpectrum::ZERO;
+                }
+            }
+            // Out through the sphere of radius R + top
+            let outer = radius + top;
+            let c = o.length_squared() - outer * outer;
+            (-b + (b * b - c).max(0.0).sqrt()).max(0.0)
+        }
+    };
+    let length = through_air.min(distance as f64).min(atmosphere.max_length);
+    if length <= 0.0 {
+        return SampledSpectrum::ONE;
+    }
+    let column_density = chord_integral(&atmosphere.shape, a, a + dir * length, |h| {
+        column.number_density_per_m3(h)
+    });
+    SampledSpectrum(glam::Vec4::from_array(lambda.map(|l| {
+        let sigma = crate::optics::air::rayleigh_cross_section_m2(l as f64);
+        (-sigma * column_density).exp() as f32
+    })))
 }

@@ -516,7 +516,16 @@ fn visibility(
     let target = hit.p + wi * distance;
     let mut origin = offset_origin(hit.p, n_geom, wi, eps);
     let mut media = branch.media;
-    let mut v = SampledSpectrum::ONE;
+    // Through an air atmosphere the light is dimmed on its way
+    let mut v = match &scene.atmosphere {
+        Some(air) if media.top().is_none() => {
+            super::curved::shadow_transmittance(air, hit.p, wi, distance, wl)
+        }
+        _ => SampledSpectrum::ONE,
+    };
+    if v.is_black() {
+        return v;
+    }
     for _ in 0..MAX_SHADOW_CROSSINGS {
         let remaining = if distance.is_finite() {
             (target - origin).dot(wi)
