@@ -35,6 +35,7 @@ use super::camera_path::PathNode;
 use super::caustics::{CausticPass, CausticSink, GatherPoint};
 use super::media::{crossing, medium_sigma_a, Crossing, MediumStack};
 use crate::geometry::{offset_origin, Hit, Ray};
+use crate::optics::gradient::Atmosphere;
 use crate::optics::{beer_transmittance, reflect, refract};
 use crate::scene::Dispersion;
 use crate::scene::{Light, Scene, Surface};
@@ -195,33 +196,33 @@ pub fn radiance(
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
-    if scene.black_hole.is_some() || (scene.atmosphere.is_some() && branch.media.top().is_none()) {
-        return bent(scene, branch, wl, sampler);
+    if let Some(hole) = &scene.black_hole {
+        sampler.rays += 1;
+        return super::lensed::radiance(scene, hole, &branch.ray, wl);
+    }
+    if let Some(air) = &scene.atmosphere {
+        if branch.media.top().is_none() {
+            return through_air(scene, air, branch, wl, sampler);
+        }
     }
     sampler.rays += 1;
     let hit = scene.accel.intersect(&branch.ray, 0.0, f32::INFINITY);
     shade(scene, branch, &branch.ray, hit, wl, sampler)
 }
 
-/// The radiance along a branch that does not go straight: round a black
-/// hole, or through an atmosphere, where the straight piece that meets the
-/// hit, or the one the ray leaves the air along, is shaded as the ray. Kept
-/// out of [`radiance`] so that straight rays' stack frames stay small (the
-/// tree recurses up to 1024 deep).
+/// The radiance along a branch through an atmosphere: the straight piece
+/// that meets the hit, or the one the ray leaves the air along, is shaded
+/// as the ray, dimmed by the air's extinction. Kept out of [`radiance`] so
+/// that straight rays' stack frames stay small (the tree recurses up to
+/// 1024 deep).
 #[inline(never)]
-fn bent(
+fn through_air(
     scene: &Scene,
+    air: &Atmosphere,
     branch: &Branch,
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
-    if let Some(hole) = &scene.black_hole {
-        sampler.rays += 1;
-        return super::lensed::radiance(scene, hole, &branch.ray, wl);
-    }
-    let Some(air) = &scene.atmosphere else {
-        unreachable!("bent rays need a black hole or an atmosphere");
-    };
     if air.profile.is_dispersive() && branch.lane.is_none() {
         return per_wavelength(scene, branch, wl, sampler);
     }

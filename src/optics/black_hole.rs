@@ -118,28 +118,22 @@ impl BlackHole {
         }
         let e2 = tangential / sin_alpha;
         let (b, start) = from_static_observer(self.r_s, r0, cos_alpha, sin_alpha);
-        let mut disk_hit = None;
-        let end = match &self.disk {
-            None => march(self.r_s, start, |_, _| true),
-            Some(disk) => {
-                let nodes = DiskNodes::new(disk, e1, e2);
-                march(self.r_s, start, |from, to| {
-                    match nodes.crossing(disk, from, to) {
-                        Some(r) => {
-                            disk_hit = Some(r);
-                            false
-                        }
-                        None => true,
-                    }
-                })
-            }
+        let escaped = |phi: f64| Lensed::Escaped(phi.cos() * e1 + phi.sin() * e2);
+        let Some(disk) = &self.disk else {
+            return match march(self.r_s, start, |_, _| true) {
+                MarchEnd::Escaped(phi) => escaped(phi),
+                _ => Lensed::Captured,
+            };
         };
-        match end {
-            MarchEnd::Captured => Lensed::Captured,
-            MarchEnd::Escaped(phi) => Lensed::Escaped(phi.cos() * e1 + phi.sin() * e2),
-            MarchEnd::Stopped => {
-                let r = disk_hit.expect("the march stops only at the disk");
-                let disk = self.disk.as_ref().expect("a disk was hit");
+        let nodes = DiskNodes::new(disk, e1, e2);
+        let mut disk_hit = None;
+        let end = march(self.r_s, start, |from, to| {
+            disk_hit = nodes.crossing(disk, from, to);
+            disk_hit.is_none()
+        });
+        match (end, disk_hit) {
+            (MarchEnd::Escaped(phi), _) => escaped(phi),
+            (MarchEnd::Stopped, Some(r)) => {
                 let g = if self.shifts {
                     // The traced ray's angular momentum is b (e1 × e2); the
                     // light's runs the other way
@@ -152,6 +146,7 @@ impl BlackHole {
                 };
                 Lensed::Disk { r, g }
             }
+            _ => Lensed::Captured,
         }
     }
 }
