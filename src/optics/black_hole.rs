@@ -101,6 +101,11 @@ impl BlackHole {
     pub fn trace(&self, origin: DVec3, dir: DVec3) -> Lensed {
         let offset = origin - self.center;
         let r0 = offset.length();
+        if r0 <= self.r_s {
+            // Inside the horizon (an orthographic view plane can reach it):
+            // no static observer, and no light gets out
+            return Lensed::Captured;
+        }
         let e1 = offset / r0;
         // Split the direction into radial and tangential parts: the
         // tangential one fixes the orbital plane (e1, e2)
@@ -293,6 +298,13 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    #[test]
+    fn a_ray_from_inside_the_horizon_sees_nothing() {
+        let bh = hole(Some(disk()));
+        assert_eq!(bh.trace(DVec3::new(0.5, 0.0, 0.0), DVec3::X), Lensed::Captured);
+        assert_eq!(bh.trace(DVec3::ZERO, DVec3::Z), Lensed::Captured);
     }
 
     #[test]
