@@ -1159,3 +1159,29 @@ fn a_planet_needs_the_adaptive_curve_and_ground_needs_a_planet() {
         &["needs planet_radius_m"],
     );
 }
+
+#[test]
+fn a_black_hole_needs_its_size() {
+    let dir = TestDir::new("hole-size");
+    dir.write(
+        "scene.toml",
+        &scene_with("[black_hole]\ncenter = [0.0, 0.0, 0.0]"),
+    );
+    let first = one_error(&dir.render(&[]), 2);
+    assert!(
+        first.contains("black_hole")
+            && first.contains("schwarzschild_radius_m")
+            && first.contains("mass_kg"),
+        "{first}"
+    );
+    dir.write(
+        "scene.toml",
+        &scene_with("[black_hole]\nschwarzschild_radius_m = 1.0\nmass_kg = 2e30"),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:22:11",
+        "black_hole.mass_kg",
+        &["not both"],
+    );
+}

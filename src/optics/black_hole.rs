@@ -303,7 +303,10 @@ mod tests {
     #[test]
     fn a_ray_from_inside_the_horizon_sees_nothing() {
         let bh = hole(Some(disk()));
-        assert_eq!(bh.trace(DVec3::new(0.5, 0.0, 0.0), DVec3::X), Lensed::Captured);
+        assert_eq!(
+            bh.trace(DVec3::new(0.5, 0.0, 0.0), DVec3::X),
+            Lensed::Captured
+        );
         assert_eq!(bh.trace(DVec3::ZERO, DVec3::Z), Lensed::Captured);
     }
 

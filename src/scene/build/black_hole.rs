@@ -11,6 +11,11 @@ use super::*;
 use crate::optics::black_hole::{BlackHole, Disk};
 use crate::spectrum::{blackbody_luminance, MIN_BLACKBODY_K};
 
+/// 2G/c², m per kg: r_s = 2GM/c² with G = 6.674 30·10⁻¹¹ m³ kg⁻¹ s⁻² (CODATA
+/// 2018) and c = 299 792 458 m/s (exact); the Sun's 1.988 41·10³⁰ kg (IAU
+/// 2015 nominal GM☉/G) gives 2953 m.
+const SCHWARZSCHILD_M_PER_KG: f64 = 2.0 * 6.674_30e-11 / (299_792_458.0 * 299_792_458.0);
+
 /// Checks `[black_hole]` against the rest of the scene and builds it.
 pub(super) fn black_hole(
     file: &SceneFile,
@@ -40,10 +45,22 @@ pub(super) fn black_hole(
         ));
     }
     let center = vec3(&h.center.unwrap_or([0.0; 3]), &path.key("center"))?.as_dvec3();
-    let r_s = positive_f64(
-        h.schwarzschild_radius_m,
-        &path.key("schwarzschild_radius_m"),
-    )?;
+    let r_s = match (h.schwarzschild_radius_m, h.mass_kg) {
+        (Some(r_s), None) => positive_f64(r_s, &path.key("schwarzschild_radius_m"))?,
+        (None, Some(m)) => SCHWARZSCHILD_M_PER_KG * positive_f64(m, &path.key("mass_kg"))?,
+        (Some(_), Some(_)) => {
+            return Err(BuildError::new(
+                &path.key("mass_kg"),
+                "give schwarzschild_radius_m or mass_kg, not both",
+            ))
+        }
+        (None, None) => {
+            return Err(BuildError::new(
+                path,
+                "needs schwarzschild_radius_m (r_s = 2GM/c², m) or mass_kg",
+            ))
+        }
+    };
 
     // The camera must be a static observer outside the horizon
     let eye = match &file.camera {
@@ -115,4 +132,20 @@ pub(super) fn black_hole(
         disk,
         shifts: h.shifts.unwrap_or(true),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_solar_mass_has_a_schwarzschild_radius_of_2953_m() {
+        // r_s = 2GM☉/c² with the IAU 2015 nominal GM☉ = 1.327 124 4·10²⁰
+        // m³/s²: 2953.25 m (the mass 1.988 41·10³⁰ kg is GM☉/G with CODATA
+        // 2018's G, so the two agree to G's own digits)
+        let r_s = SCHWARZSCHILD_M_PER_KG * 1.988_41e30;
+        let from_gm = 2.0 * 1.327_124_4e20 / (299_792_458.0f64 * 299_792_458.0);
+        assert!((r_s / from_gm - 1.0).abs() < 1e-5, "{r_s} {from_gm}");
+        assert!((r_s - 2953.25).abs() < 0.05, "{r_s}");
+    }
 }

@@ -110,8 +110,10 @@ pub enum AirPresetDef {
 pub struct BlackHoleDef {
     /// Centre, m (default the origin).
     pub center: Option<Vec3Def>,
-    /// r_s = 2GM/c², m.
-    pub schwarzschild_radius_m: f64,
+    /// r_s = 2GM/c², m (or give `mass_kg`).
+    pub schwarzschild_radius_m: Option<f64>,
+    /// The mass M, kg (or give `schwarzschild_radius_m`).
+    pub mass_kg: Option<f64>,
     /// Gravitational and Doppler shift of the disk's light (default true).
     pub shifts: Option<bool>,
     /// `[black_hole.disk]`: the accretion disk.
