@@ -300,3 +300,30 @@ fn shadow_rays_through_air_are_dimmed_and_a_set_sun_is_blocked() {
         );
     }
 }
+
+#[test]
+fn a_ray_that_meets_an_object_is_dimmed_only_up_to_it() {
+    // A level ray 1.5 m up in still air (isothermal, so N barely changes
+    // over the centimetres the ray sinks in 990 m) to a sphere whose near
+    // side is 990 m away: τ = σ(λ) N(1.5 m) · 990 m (Beer–Lambert), to
+    // 1e-4, and not the whole chord beyond it
+    use newton::optics::air::{rayleigh_cross_section_m2, AirColumn};
+    let toml = ROAD
+        .replace(
+            "profile = { type = \"exponential\", n_inf = 1.00027, delta = -1.8e-5, scale_height_m = 0.4 }",
+            "profile = { type = \"air\", temperature = [[0.0, 288.15], [1.0, 288.15]] }\nmax_length_m = 5000.0",
+        )
+        + "[[objects]]\nshape = { type = \"sphere\", center = [0.0, 1.5, -1000.0], radius = 10.0 }\nmaterial = \"asphalt\"\n";
+    let scene = parse_scene(&toml, "road.toml", Path::new(".")).unwrap();
+    let air = scene.atmosphere.as_ref().unwrap();
+    let ray = Ray::new(Vec3::new(0.0, 1.5, 0.0), Vec3::new(0.0, 0.0, -1.0));
+    let path = curved::intersect(&scene, air, &ray, 550.0);
+    assert!(path.hit.is_some());
+    let column = AirColumn::new(&[(0.0, 288.15), (1.0, 288.15)], 101_325.0).unwrap();
+    let expected = rayleigh_cross_section_m2(550.0) * column.number_density_per_m3(1.5) * 990.0;
+    assert!(
+        (path.optical_depth / expected - 1.0).abs() < 1e-4,
+        "{} against {expected}",
+        path.optical_depth
+    );
+}

@@ -80,14 +80,17 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
         if length == 0.0 {
             return true;
         }
+        let chord = Ray::new(from.p.as_vec3(), (d / length).as_vec3());
+        let hit = scene.accel.intersect(&chord, 0.0, length as f32);
+        // The light is dimmed along the chord up to the hit, if any
         if let Some((sigma, column)) = rayleigh {
+            let end = hit.map_or(to.p, |h| from.p + d * (h.t as f64 / length));
             optical_depth += sigma
-                * chord_integral(&atmosphere.shape, from.p, to.p, |h| {
+                * chord_integral(&atmosphere.shape, from.p, end, |h| {
                     column.number_density_per_m3(h)
                 });
         }
-        let chord = Ray::new(from.p.as_vec3(), (d / length).as_vec3());
-        if let Some(hit) = scene.accel.intersect(&chord, 0.0, length as f32) {
+        if let Some(hit) = hit {
             found = Some((chord, hit));
             return false;
         }
