@@ -92,6 +92,16 @@ fn green_flash(elevation_arcmin: f64, fov_deg: f64, width: u32, height: u32, spp
     )
 }
 
+/// scenes/green-flash.toml's air, for rays traced one by one.
+fn green_flash_air() -> newton::scene::Scene {
+    parse_scene(
+        &green_flash(-4.0, 0.06667, 4, 4, 1),
+        "g.toml",
+        Path::new("."),
+    )
+    .unwrap()
+}
+
 #[test]
 fn air_bends_short_wavelengths_more_in_proportion_to_its_refractivity() {
     // Each wavelength follows its own ray. Low over the sea horizon (4′
@@ -104,12 +114,7 @@ fn air_bends_short_wavelengths_more_in_proportion_to_its_refractivity() {
     // 1e-3 allowed. (At the horizon itself R grows faster than n0 − 1: its
     // dispersion is 9 % larger than the ratio.)
     use newton::optics::air::standard_refractivity;
-    let scene = parse_scene(
-        &green_flash(-4.0, 0.06667, 4, 4, 1),
-        "g.toml",
-        Path::new("."),
-    )
-    .unwrap();
+    let scene = green_flash_air();
     let air = scene.atmosphere.as_ref().unwrap();
     let refraction = |elevation_arcmin: f64, lambda: f64| {
         let e = (elevation_arcmin / 60.0).to_radians();
@@ -207,12 +212,7 @@ fn a_vertical_ray_meets_the_rayleigh_optical_depth_of_the_whole_atmosphere() {
     // Their gravity is a constant 9.79 m/s², the Standard's falls with
     // height (6e-4 apart, src/optics/air.rs), and the ray's long chords
     // are integrated in 1 km of height: 2e-3 allowed
-    let scene = parse_scene(
-        &green_flash(-4.0, 0.06667, 4, 4, 1),
-        "g.toml",
-        Path::new("."),
-    )
-    .unwrap();
+    let scene = green_flash_air();
     let air = scene.atmosphere.as_ref().unwrap();
     let ray = Ray::new(Vec3::new(0.0, 0.0, 0.0), Vec3::Y);
     for lambda_nm in [450.0, 550.0, 650.0] {

@@ -215,6 +215,19 @@ fn unknown_name<'a>(
 }
 
 /// `v` if it is finite.
+/// An error at `path` unless the scene renders with the Whitted tree and
+/// without caustics; `what` begins the message ("… needs integrator =
+/// \"whitted\" and [render.caustics] off").
+fn whitted_only(settings: &RenderSettings, path: &KeyPath, what: &str) -> Result<()> {
+    if settings.integrator != Integrator::Whitted || settings.caustics.is_some() {
+        return Err(BuildError::new(
+            path,
+            format!("{what} needs integrator = \"whitted\" and [render.caustics] off"),
+        ));
+    }
+    Ok(())
+}
+
 fn finite_f64(v: f64, path: &KeyPath) -> Result<f64> {
     if v.is_finite() {
         Ok(v)

@@ -12,13 +12,11 @@ pub(super) fn atmosphere(
     ctx: &Context,
     path: &KeyPath,
 ) -> Result<Atmosphere> {
-    if settings.integrator != Integrator::Whitted || settings.caustics.is_some() {
-        return Err(BuildError::new(
-            path,
-            "curved rays are followed by the Whitted tree only: an [atmosphere] needs \
-             integrator = \"whitted\" and [render.caustics] off",
-        ));
-    }
+    whitted_only(
+        settings,
+        path,
+        "curved rays are followed by the Whitted tree only: an [atmosphere]",
+    )?;
     let num = |v: f64, key: &str| finite_f64(v, &path.key("profile").key(key));
     let length = |v: f64, key: &str| positive_f64(v, &path.key("profile").key(key));
     let positive = |v: Option<f64>, default: f64, key: &str| {

@@ -23,13 +23,11 @@ pub(super) fn black_hole(
     settings: &RenderSettings,
     path: &KeyPath,
 ) -> Result<BlackHole> {
-    if settings.integrator != Integrator::Whitted || settings.caustics.is_some() {
-        return Err(BuildError::new(
-            path,
-            "a black hole's rays are followed by the Whitted integrator only: it needs \
-             integrator = \"whitted\" and [render.caustics] off",
-        ));
-    }
+    whitted_only(
+        settings,
+        path,
+        "a black hole's rays are followed by the Whitted tree only: a [black_hole]",
+    )?;
     if file.atmosphere.is_some() {
         return Err(BuildError::new(
             &KeyPath::root().key("atmosphere"),
