@@ -214,7 +214,6 @@ fn unknown_name<'a>(
     )
 }
 
-/// `v` if it is finite.
 /// An error at `path` unless the scene renders with the Whitted tree and
 /// without caustics; `what` begins the message ("… needs integrator =
 /// \"whitted\" and [render.caustics] off").
@@ -228,6 +227,7 @@ fn whitted_only(settings: &RenderSettings, path: &KeyPath, what: &str) -> Result
     Ok(())
 }
 
+/// `v` if it is finite.
 fn finite_f64(v: f64, path: &KeyPath) -> Result<f64> {
     if v.is_finite() {
         Ok(v)

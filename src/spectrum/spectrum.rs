@@ -153,7 +153,6 @@ pub struct Spectrum {
     pub scale: f32,
 }
 
-/// Y (CIE 1931, newton's normalisation Σ S ȳ / Σ ȳ) of a function on the 1 nm grid.
 /// The luminance Y of Planck's law at `temperature_k` (its unnormalised
 /// [`planck`] values), by the sum over the 1 nm CIE 1931 grid of DESIGN.md
 /// §2: the factor that [`Spectrum::blackbody`] divides by.
@@ -161,6 +160,7 @@ pub fn blackbody_luminance(temperature_k: f64) -> f64 {
     luminance_on_grid(|l| planck(l, temperature_k))
 }
 
+/// Y (CIE 1931, newton's normalisation Σ S ȳ / Σ ȳ) of a function on the 1 nm grid.
 fn luminance_on_grid(f: impl Fn(f64) -> f64) -> f64 {
     let cmf = Cmf::get(Observer::Cie1931);
     let sum: f64 = (0..TABLE_LEN)
