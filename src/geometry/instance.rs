@@ -83,10 +83,8 @@ impl Instance {
     /// solids, or behind an odd number of its triangles along a fixed ray
     /// (the test the scene applies to a mesh placed directly).
     pub fn contains(&self, p: Vec3) -> bool {
-        // A direction unlikely to graze an edge of an axis-aligned mesh
-        let probe_dir = Vec3::new(0.577_2, 0.577_5, 0.577_7);
         let q = self.to_world.inv_point(p);
-        let probe = Ray::new(q, self.to_world.inv_vector(probe_dir));
+        let probe = Ray::new(q, self.to_world.inv_vector(super::INSIDE_PROBE));
         let mut crossings = 0u32;
         for prim in self.shape.primitives() {
             match prim.contains(q) {

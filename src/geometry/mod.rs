@@ -55,7 +55,7 @@ pub use obj::{load_obj, ObjMesh};
 pub use plane::Plane;
 pub use ply::{load_ply, parse_ply, PlyMesh};
 pub use ray::{offset_origin, Ray, DEFAULT_EPS_SCALE};
-pub use shape::{Hit, Primitive};
+pub use shape::{Hit, Primitive, INSIDE_PROBE};
 pub use sphere::Sphere;
 pub use transform::Transform;
 pub use triangle::Triangle;

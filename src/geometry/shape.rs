@@ -9,6 +9,11 @@ use glam::{Vec2, Vec3};
 
 use super::{Aabb, Cuboid, Instance, Lens, Plane, Ray, Sphere, Triangle};
 
+/// The direction of the ray that decides whether a point is inside a closed
+/// mesh (an odd number of crossings: the Jordan curve theorem), unlikely
+/// to graze an edge of an axis-aligned mesh (not normalised).
+pub const INSIDE_PROBE: Vec3 = Vec3::new(0.577_2, 0.577_5, 0.577_7);
+
 /// A ray–surface intersection.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hit {
@@ -113,8 +118,9 @@ impl Primitive {
 
     /// Whether the point `p` lies inside the primitive: inside a sphere, box or lens,
     /// or behind a plane's front face (the side its normal points away from).
-    /// `None` for a triangle, whose inside is defined only by its mesh; an
-    /// instance answers for its whole shape.
+    /// `None` for a triangle, whose inside is defined only by its mesh (count
+    /// the mesh's crossings of a ray along [`INSIDE_PROBE`]); an instance
+    /// answers for its whole shape.
     pub fn contains(&self, p: Vec3) -> Option<bool> {
         match self {
             Primitive::Sphere(s) => Some(s.unit_to_world().inv_point(p).length_squared() < 1.0),

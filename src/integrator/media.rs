@@ -10,7 +10,7 @@
 //! not corrupt the order. The stack is a fixed array, copied into each branch
 //! of the ray tree: no allocation per ray.
 
-use crate::geometry::Ray;
+use crate::geometry::{Ray, INSIDE_PROBE};
 use crate::material::{Interface, Material};
 use crate::scene::{Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
@@ -104,8 +104,7 @@ impl MediumStack {
 /// contains `p` if a ray from `p` crosses its triangles an odd number of times
 /// (the Jordan curve theorem, for a closed mesh).
 pub fn media_at(scene: &Scene, p: Vec3) -> MediumStack {
-    // A direction unlikely to graze an edge of an axis-aligned mesh.
-    let probe = Ray::new(p, Vec3::new(0.577_2, 0.577_5, 0.577_7).normalize());
+    let probe = Ray::new(p, INSIDE_PROBE.normalize());
     let mut inside: Vec<(u32, u32, bool, u32)> = Vec::new();
     for (i, prim) in scene.accel.primitives().iter().enumerate() {
         let Surface::Object { material, object } = scene.surfaces[i] else {
