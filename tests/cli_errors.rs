@@ -1185,3 +1185,20 @@ fn a_black_hole_needs_its_size() {
         &["not both"],
     );
 }
+
+#[test]
+fn a_named_mesh_without_an_area_is_refused() {
+    // Collinear vertices: the one face spans no area
+    let dir = TestDir::new("flat-named-mesh");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[shapes.flat]\ntype = \"mesh\"\npositions = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]]\nindices = [0, 1, 2]",
+        ),
+    );
+    let first = one_error(&dir.render(&[]), 2);
+    assert!(
+        first.contains("shapes.flat") && first.contains("no triangles with an area"),
+        "{first}"
+    );
+}

@@ -147,12 +147,6 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
                 }
             }
         }
-        if shape_prims.is_empty() {
-            return Err(BuildError::new(
-                &path.key("shape"),
-                "this mesh has no triangles with an area (every face is degenerate or there are none)",
-            ));
-        }
         let surface = Surface::Object {
             material: m,
             object: i as u32,
@@ -884,12 +878,6 @@ fn named_shapes<'f>(
             return Err(BuildError::new(&path.key("type"), why));
         }
         let prims = shape(def, &Transform::IDENTITY, ctx, &path)?;
-        if prims.is_empty() {
-            return Err(BuildError::new(
-                &path,
-                "this mesh has no triangles with an area (every face is degenerate or there are none)",
-            ));
-        }
         shapes.insert(name.as_str(), Arc::new(Accel::new(prims)));
     }
     Ok(shapes)
@@ -897,7 +885,7 @@ fn named_shapes<'f>(
 
 fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<Vec<Primitive>> {
     let err = geometry_error(path);
-    Ok(match s {
+    let prims = match s {
         ShapeDef::Sphere { center, radius } => {
             let c = vec3(center, &path.key("center"))?;
             let r = positive(*radius, &path.key("radius"))?;
@@ -1002,5 +990,12 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
         ShapeDef::Instance { .. } => {
             return Err(BuildError::new(path, "an instance cannot be used here"));
         }
-    })
+    };
+    if prims.is_empty() {
+        return Err(BuildError::new(
+            path,
+            "this mesh has no triangles with an area (every face is degenerate or there are none)",
+        ));
+    }
+    Ok(prims)
 }
