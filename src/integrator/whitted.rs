@@ -236,30 +236,39 @@ fn through_air(
     shade(scene, branch, &path.ray, path.hit, wl, sampler) * transmittance
 }
 
+/// Where a ray meets something that sends each wavelength its own way (a
+/// dispersive refraction, a dispersive atmosphere), the single-wavelength
+/// branches it splits into: each wavelength's lane and the mask that weighs
+/// it. `Split` gives one branch per wavelength; `Terminate` (pbrt-v4's
+/// rule) only the hero's, carrying 4 times its weight, so the 4-sample
+/// estimator stays unbiased over the hero's rotations.
+fn single_wavelength_branches(mode: Dispersion) -> impl Iterator<Item = (usize, SampledSpectrum)> {
+    let (lanes, scale) = match mode {
+        Dispersion::Split => (N_WAVELENGTHS, 1.0),
+        Dispersion::Terminate => (1, N_WAVELENGTHS as f32),
+    };
+    (0..lanes).map(move |i| (i, SampledSpectrum::lane(i) * scale))
+}
+
 /// A branch through a dispersive atmosphere, where every wavelength bends
-/// its own way: split into one single-wavelength branch per wavelength, or
-/// (`dispersion = "terminate"`) only the hero's, carrying 4 times its
-/// weight — the rule of a dispersive refraction.
+/// its own way: split as at a dispersive refraction
+/// ([`single_wavelength_branches`]).
 fn per_wavelength(
     scene: &Scene,
     branch: &Branch,
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
-    let one = |i: usize, weight: SampledSpectrum, sampler: &mut Sampler| {
+    let mut l = SampledSpectrum::ZERO;
+    for (i, mask) in single_wavelength_branches(scene.settings.whitted.dispersion) {
         let child = Branch {
-            throughput: branch.throughput * weight,
+            throughput: branch.throughput * mask,
             lane: Some(i as u8),
             ..*branch
         };
-        weight * radiance(scene, &child, wl, sampler)
-    };
-    match scene.settings.whitted.dispersion {
-        Dispersion::Split => (0..N_WAVELENGTHS)
-            .map(|i| one(i, SampledSpectrum::lane(i), sampler))
-            .fold(SampledSpectrum::ZERO, |a, b| a + b),
-        Dispersion::Terminate => one(0, SampledSpectrum::lane(0) * N_WAVELENGTHS as f32, sampler),
+        l += mask * radiance(scene, &child, wl, sampler);
     }
+    l
 }
 
 /// The radiance arriving along `ray` (the branch's ray, or the last chord
@@ -432,28 +441,15 @@ fn shade(
         match refraction {
             Refraction::Shared(Some(dir)) => l += transmit(dir, weight, branch.lane),
             Refraction::Shared(None) => {}
-            Refraction::PerWavelength(dirs) => match w.dispersion {
-                Dispersion::Split => {
-                    // One single-wavelength branch per wavelength, each on its own
-                    // refracted direction; a wavelength under total internal
-                    // reflection has T = 0 and no branch.
-                    for (i, dir) in dirs.iter().enumerate() {
-                        if let Some(dir) = dir {
-                            let mask = SampledSpectrum::lane(i);
-                            l += transmit(*dir, weight * mask, Some(i as u8));
-                        }
+            Refraction::PerWavelength(dirs) => {
+                // Each wavelength on its own refracted direction; one under
+                // total internal reflection has T = 0 and no branch
+                for (i, mask) in single_wavelength_branches(w.dispersion) {
+                    if let Some(dir) = dirs[i] {
+                        l += transmit(dir, weight * mask, Some(i as u8));
                     }
                 }
-                Dispersion::Terminate => {
-                    // pbrt-v4's rule: only the hero wavelength goes on, carrying
-                    // 4 times its weight, so the 4-sample estimator stays
-                    // unbiased over the hero's rotations.
-                    if let Some(dir) = dirs[0] {
-                        let mask = SampledSpectrum::lane(0) * N_WAVELENGTHS as f32;
-                        l += transmit(dir, weight * mask, Some(0));
-                    }
-                }
-            },
+            }
         }
     }
     l * segment
