@@ -89,27 +89,29 @@ fn rk4_step(r_s: f64, u: f64, w: f64, h: f64) -> (f64, f64) {
 /// ray from infinity: `r0 = f64::INFINITY`) with du/dφ = `w0`, with φ
 /// increasing, until it escapes or is captured.
 pub fn follow(r_s: f64, r0: f64, w0: f64) -> Orbit {
-    let (mut u, mut w, mut phi) = (1.0 / r0, w0, 0.0);
-    let mut u_max = u;
-    let h = D_PHI;
-    while phi < MAX_TURNS * 2.0 * PI {
-        let (u_next, w_next) = rk4_step(r_s, u, w, h);
-        if u_next <= 0.0 && phi > 0.0 {
-            // Escaped within this step: where u crosses 0, from the cubic
-            // Hermite interpolant of (u, du/dφ) at the step's ends
-            let f = hermite_root(u, w * h, u_next, w_next * h);
-            return Orbit::Escaped {
-                phi: phi + f * h,
-                r_min: 1.0 / u_max,
-            };
-        }
-        if u_next * r_s >= 1.0 {
-            return Orbit::Captured { phi: phi + h };
-        }
-        (u, w, phi) = (u_next, w_next, phi + h);
-        u_max = u_max.max(u);
+    let start = OrbitPoint {
+        phi: 0.0,
+        u: 1.0 / r0,
+        w: w0,
+    };
+    let (mut u_max, mut phi) = (start.u, 0.0);
+    let end = integrate(
+        r_s,
+        start,
+        |_| D_PHI,
+        |_, to| {
+            phi = to.phi;
+            u_max = u_max.max(to.u);
+            true
+        },
+    );
+    match end {
+        MarchEnd::Escaped(phi) => Orbit::Escaped {
+            phi,
+            r_min: 1.0 / u_max,
+        },
+        _ => Orbit::Captured { phi },
     }
-    Orbit::Captured { phi }
 }
 
 /// The cubic Hermite interpolant at `t` ∈ [0, 1] with values `y0`, `y1`
@@ -230,20 +232,41 @@ const MARCH_FAR_SCALE: f64 = 0.05;
 pub fn march(
     r_s: f64,
     start: OrbitPoint,
+    visit: impl FnMut(&OrbitPoint, &OrbitPoint) -> bool,
+) -> MarchEnd {
+    integrate(r_s, start, render_step, visit)
+}
+
+/// [`march`]'s step from `at`, radians.
+fn render_step(at: &OrbitPoint) -> f64 {
+    let scale = if at.w == 0.0 {
+        f64::INFINITY
+    } else {
+        at.u / at.w.abs()
+    };
+    let h = (MARCH_REL_STEP * scale).clamp(MARCH_MIN_STEP, MARCH_MAX_STEP);
+    if at.w < 0.0 && scale < MARCH_FAR_SCALE {
+        // Receding and far out: a step that certainly reaches u = 0
+        h.max(2.0 * scale)
+    } else {
+        h
+    }
+}
+
+/// Follows the orbit from `start` by RK4 steps of `step(at)` radians,
+/// calling `visit` for each (see [`march`]), until it escapes (where u
+/// crosses 0 within a step, from the cubic Hermite interpolant of (u,
+/// du/dφ) at the step's ends), crosses the horizon, winds [`MAX_TURNS`]
+/// times or `visit` stops it.
+fn integrate(
+    r_s: f64,
+    start: OrbitPoint,
+    step: impl Fn(&OrbitPoint) -> f64,
     mut visit: impl FnMut(&OrbitPoint, &OrbitPoint) -> bool,
 ) -> MarchEnd {
     let mut at = start;
     while at.phi < MAX_TURNS * 2.0 * PI {
-        let scale = if at.w == 0.0 {
-            f64::INFINITY
-        } else {
-            at.u / at.w.abs()
-        };
-        let mut h = (MARCH_REL_STEP * scale).clamp(MARCH_MIN_STEP, MARCH_MAX_STEP);
-        if at.w < 0.0 && scale < MARCH_FAR_SCALE {
-            // Receding and far out: a step that certainly reaches u = 0
-            h = h.max(2.0 * scale);
-        }
+        let h = step(&at);
         let (u, w) = rk4_step(r_s, at.u, at.w, h);
         let next = OrbitPoint {
             phi: at.phi + h,
