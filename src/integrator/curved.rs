@@ -15,6 +15,7 @@
 //! their straight path ([`shadow_transmittance`]).
 
 use crate::geometry::{Hit, Ray};
+use crate::optics::air::rayleigh_cross_section_m2;
 use crate::optics::gradient::{Atmosphere, RayState, Stratification};
 use crate::scene::Scene;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
@@ -70,7 +71,10 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
         dir: ray.dir.as_dvec3(),
     };
     let planet = matches!(atmosphere.shape, Stratification::Spherical { .. });
-    let rayleigh = atmosphere.profile.rayleigh_at(lambda_nm);
+    let rayleigh = atmosphere
+        .profile
+        .scattering_column()
+        .map(|column| (rayleigh_cross_section_m2(lambda_nm), column));
     let mut found = None;
     let mut ground = None;
     let mut optical_depth = 0.0;
@@ -141,8 +145,7 @@ pub fn shadow_transmittance(
     distance: f32,
     wl: &SampledWavelengths,
 ) -> SampledSpectrum {
-    let lambda: [f32; 4] = wl.lambda.into();
-    let Some((_, column)) = atmosphere.profile.rayleigh_at(lambda[0] as f64) else {
+    let Some(column) = atmosphere.profile.scattering_column() else {
         return SampledSpectrum::ONE;
     };
     let (a, dir) = (p.as_dvec3(), wi.as_dvec3().normalize());
@@ -175,8 +178,8 @@ pub fn shadow_transmittance(
     let column_density = chord_integral(&atmosphere.shape, a, a + dir * length, |h| {
         column.number_density_per_m3(h)
     });
+    let lambda: [f32; 4] = wl.lambda.into();
     SampledSpectrum(glam::Vec4::from_array(lambda.map(|l| {
-        let sigma = crate::optics::air::rayleigh_cross_section_m2(l as f64);
-        (-sigma * column_density).exp() as f32
+        (-rayleigh_cross_section_m2(l as f64) * column_density).exp() as f32
     })))
 }

@@ -121,30 +121,21 @@ impl IndexProfile {
 
     /// n at height `h` and wavelength `lambda_nm`.
     pub fn n_at(&self, h: f64, lambda_nm: f64) -> f64 {
-        match self {
-            IndexProfile::Air { column, .. } => 1.0 + column.refractivity(h, lambda_nm),
-            _ => self.n(h),
-        }
+        Field::new(self, Stratification::Flat, lambda_nm)
+            .n_slope(h)
+            .0
     }
 
-    /// dn/dh at height `h` and wavelength `lambda_nm`, m⁻¹.
-    pub fn dn_dh_at(&self, h: f64, lambda_nm: f64) -> f64 {
-        match self {
-            IndexProfile::Air { column, .. } => column.d_refractivity_dh(h, lambda_nm),
-            _ => self.dn_dy(h),
-        }
-    }
-
-    /// For an air profile that scatters: the Rayleigh cross section per
-    /// molecule at `lambda_nm` (m²) and the column, whose number density
-    /// N(h) makes the extinction coefficient β = σ N (m⁻¹). `None` for a
-    /// profile without extinction.
-    pub fn rayleigh_at(&self, lambda_nm: f64) -> Option<(f64, &AirColumn)> {
+    /// For an air profile that scatters, its column, whose number density
+    /// N(h) makes the extinction coefficient β = σ(λ) N (m⁻¹, σ from
+    /// [`super::air::rayleigh_cross_section_m2`]). `None` for a profile
+    /// without extinction.
+    pub fn scattering_column(&self) -> Option<&AirColumn> {
         match self {
             IndexProfile::Air {
                 column,
                 rayleigh: true,
-            } => Some((super::air::rayleigh_cross_section_m2(lambda_nm), column)),
+            } => Some(column),
             _ => None,
         }
     }
@@ -209,7 +200,11 @@ impl IndexProfile {
                 let (i, _) = table_at(heights, y);
                 (values[i + 1] - values[i]) / (heights[i + 1] - heights[i])
             }
-            IndexProfile::Air { .. } => self.dn_dh_at(y, REFERENCE_LAMBDA_NM),
+            IndexProfile::Air { .. } => {
+                Field::new(self, Stratification::Flat, REFERENCE_LAMBDA_NM)
+                    .n_slope(y)
+                    .1
+            }
         }
     }
 }
@@ -298,13 +293,12 @@ impl<'a> Field<'a> {
             standard_refractivity,
         }
     }
-}
 
-impl IndexField for Field<'_> {
+    /// n and dn/dh (m⁻¹) at height `h`: for air, Ciddor's n_s − 1 at the
+    /// field's wavelength times the column's density ratio and its slope.
     #[inline]
-    fn n_grad(&self, p: DVec3) -> (f64, DVec3) {
-        let h = self.shape.height(p);
-        let (n, dn_dh) = match self.profile {
+    fn n_slope(&self, h: f64) -> (f64, f64) {
+        match self.profile {
             IndexProfile::Air { column, .. } => {
                 let (ratio, slope) = column.density_ratio(h);
                 (
@@ -313,12 +307,19 @@ impl IndexField for Field<'_> {
                 )
             }
             profile => (profile.n(h), profile.dn_dy(h)),
-        };
+        }
+    }
+}
+
+impl IndexField for Field<'_> {
+    #[inline]
+    fn n_grad(&self, p: DVec3) -> (f64, DVec3) {
+        let (n, dn_dh) = self.n_slope(self.shape.height(p));
         (n, dn_dh * self.shape.up(p))
     }
 
     fn n_height(&self, h: f64) -> f64 {
-        self.profile.n_at(h, self.lambda_nm)
+        self.n_slope(h).0
     }
 }
 
