@@ -71,12 +71,12 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
         dir: ray.dir.as_dvec3(),
     };
     let planet = matches!(atmosphere.shape, Stratification::Spherical { .. });
+    // The chord that ended the curve, and what it met (none: the ground)
     let rayleigh = atmosphere
         .profile
         .scattering_column()
         .map(|column| (rayleigh_cross_section_m2(lambda_nm), column));
-    let mut found = None;
-    let mut ground = None;
+    let mut found: Option<(Ray, Option<Hit>)> = None;
     let mut optical_depth = 0.0;
     let end = atmosphere.trace(start, lambda_nm, |from: &RayState, to: &RayState| {
         let d = to.p - from.p;
@@ -94,12 +94,8 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
                     column.number_density_per_m3(h)
                 });
         }
-        if let Some(hit) = hit {
+        if hit.is_some() || (planet && atmosphere.shape.height(to.p) <= 0.0) {
             found = Some((chord, hit));
-            return false;
-        }
-        if planet && atmosphere.shape.height(to.p) <= 0.0 {
-            ground = Some(chord);
             return false;
         }
         true
@@ -107,16 +103,8 @@ pub fn intersect(scene: &Scene, atmosphere: &Atmosphere, ray: &Ray, lambda_nm: f
     if let Some((chord, hit)) = found {
         return CurvedPath {
             ray: chord,
-            hit: Some(hit),
-            ground: false,
-            optical_depth,
-        };
-    }
-    if let Some(chord) = ground {
-        return CurvedPath {
-            ray: chord,
-            hit: None,
-            ground: true,
+            ground: hit.is_none(),
+            hit,
             optical_depth,
         };
     }
