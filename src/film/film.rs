@@ -184,11 +184,8 @@ mod tests {
     use super::*;
 
     /// A deterministic pseudo-random value in [0, 1) from a counter (SplitMix64).
-    fn hash01(mut z: u64) -> f64 {
-        z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        (z ^ (z >> 31)) as f64 / 2f64.powi(64)
+    fn hash01(z: u64) -> f64 {
+        crate::geometry::sampling::mix64(z) as f64 / 2f64.powi(64)
     }
 
     /// Renders `rect` with a few irregular samples per pixel.

@@ -21,6 +21,7 @@ use super::whitted::{radiance, Branch, Sampler};
 use crate::film::{
     sanitize, Film, FilmError, SpectralBins, SpectralFilm, SpectralTile, Tile, TileRect,
 };
+use crate::geometry::sampling::mix64;
 use crate::scene::{Integrator, Scene};
 use crate::spectrum::{Cmf, SampledWavelengths};
 use glam::Vec2;
@@ -45,14 +46,6 @@ pub struct RenderStats {
     pub photons_emitted: u64,
     /// Photons stored on diffuse surfaces over all caustic passes.
     pub photons_stored: u64,
-}
-
-/// SplitMix64 finaliser (Steele, Lea & Flood 2014): decorrelates seeds.
-pub(crate) fn mix64(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^ (z >> 31)
 }
 
 /// Renders `scene` into a film. `progress` is called as samples are done

@@ -11,6 +11,7 @@
 //! stars brighter than a flux in a uniform Euclidean population) and capped
 //! at 100. This is a picture of stars, not a catalogue.
 
+use crate::geometry::sampling::{mix64, SPLITMIX_GAMMA};
 use crate::spectrum::{planck, SampledSpectrum, SampledWavelengths};
 use glam::{DVec3, Vec4};
 use std::f64::consts::PI;
@@ -85,8 +86,7 @@ impl StarField {
 
     /// The star of cell (`row`, `col`).
     fn star(&self, row: u32, col: u32) -> Star {
-        let mut state =
-            self.seed ^ ((row as u64) << 32 | col as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        let mut state = self.seed ^ ((row as u64) << 32 | col as u64).wrapping_mul(SPLITMIX_GAMMA);
         let mut next = || splitmix64(&mut state);
         let (rows, cols) = (self.rows as f64, 2.0 * self.rows as f64);
         let z = -1.0 + 2.0 * (row as f64 + next()) / rows;
@@ -104,14 +104,11 @@ impl StarField {
     }
 }
 
-/// The next number in [0, 1) of Steele, Lea & Flood's SplitMix64
-/// (OOPSLA 2014), from 53 bits.
+/// The next number in [0, 1) of SplitMix64 ([`mix64`] of the state, which
+/// then advances by the gamma), from 53 bits.
 fn splitmix64(state: &mut u64) -> f64 {
-    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-    z ^= z >> 31;
+    let z = mix64(*state);
+    *state = state.wrapping_add(SPLITMIX_GAMMA);
     (z >> 11) as f64 / (1u64 << 53) as f64
 }
 

@@ -1,9 +1,9 @@
 //! Tracing photons through the specular parts of the scene.
 
 use super::super::media::{crossing, medium_sigma_a, Crossing};
-use super::super::render::mix64;
 use super::super::whitted::facing;
 use super::{Photon, PhotonSource};
+use crate::geometry::sampling::mix64;
 use crate::geometry::{offset_origin, Ray};
 use crate::optics::{reflect, refract};
 use crate::scene::{Scene, Surface};
