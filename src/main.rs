@@ -405,8 +405,9 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
             outputs += &format!(", {}", path.display());
         }
         println!(
-            "{}; scene loaded and BVH built in {load_seconds:.3} s → {outputs}",
-            summary(&s, &stats, seconds)
+            "{}; scene loaded in {load_seconds:.3} s (BVH built in {:.3} s) → {outputs}",
+            summary(&s, &stats, seconds),
+            scene.accel_seconds
         );
     }
     Ok(())

@@ -48,8 +48,9 @@ reach the same RMSE against a reference (both renderers' long renders
 averaged), extrapolated from the error at the race spp with RMSE ∝ 1/√spp;
 and whether the two long renders agree: the mean absolute difference of the
 two, against what noise alone gives (from two seeds of each). For the mesh
-scene it also reports newton's scene load + BVH build against Mitsuba's
-`load_dict`.
+scene it also reports newton's scene load + BVH build, and its BVH build
+alone, against Mitsuba's `load_dict` (which reads the mesh and builds its
+BVH in one call, so its build cannot be timed apart).
 """
 
 from __future__ import annotations
@@ -201,7 +202,8 @@ def newton_bin() -> Path:
 
 
 def newton_render(sc: Scene, width: int, height: int, spp: int, seed: int, exr: Path):
-    """Renders with newton; returns (render seconds, load + BVH seconds)."""
+    """Renders with newton; returns (render seconds, load + BVH seconds, BVH
+    seconds)."""
     toml = OUT / f"{sc.name}.toml"
     toml.write_text(newton_toml(sc, width, height, spp))
     run = subprocess.run(
@@ -209,10 +211,11 @@ def newton_render(sc: Scene, width: int, height: int, spp: int, seed: int, exr: 
          "-o", str(exr.with_suffix(".png")), "--exr", str(exr)],
         capture_output=True, text=True, check=True,
     )
-    m = re.search(r" in ([0-9.]+) s: .*loaded and BVH built in ([0-9.]+) s", run.stdout)
+    m = re.search(r" in ([0-9.]+) s: .*scene loaded in ([0-9.]+) s \(BVH built in ([0-9.]+) s\)",
+                  run.stdout)
     if not m:
         sys.exit(f"cannot read newton's summary line: {run.stdout!r}")
-    return float(m.group(1)), float(m.group(2))
+    return float(m.group(1)), float(m.group(2)), float(m.group(3))
 
 
 # ---------------------------------------------------------------------------
@@ -395,10 +398,11 @@ def main() -> None:
                        for i in range(args.runs)]
             n_runs = [newton_render(sc, size, size, spp, 1 + i, OUT / f"{sc.name}-newton.exr")
                       for i in range(args.runs)]
-            n_times = [t for t, _ in n_runs]
+            n_times = [t for t, _, _ in n_runs]
             r.update(
                 newton_s=median(n_times), mitsuba_s=median(m_times),
-                newton_load_s=median([b for _, b in n_runs]), mitsuba_load_s=load_s,
+                newton_load_s=median([b for _, b, _ in n_runs]),
+                newton_bvh_s=median([b for _, _, b in n_runs]), mitsuba_load_s=load_s,
             )
             samples = size * size * spp
             r["newton_msps"] = samples / r["newton_s"] / 1e6
@@ -464,8 +468,9 @@ def report(results: list[dict]) -> None:
     print()
     print("| scene | Mitsuba variant | newton s | Mitsuba s | newton Msamples/s | "
           "Mitsuba Msamples/s | ratio | equal-error s (newton / Mitsuba) | "
-          "MAD / noise (8×8 blocks) | mean newton / Mitsuba | load+BVH s (newton / Mitsuba) |")
-    print("|---" * 11 + "|")
+          "MAD / noise (8×8 blocks) | mean newton / Mitsuba | load+BVH s (newton / Mitsuba) | "
+          "newton BVH s |")
+    print("|---" * 12 + "|")
     for r in results:
         eq = (f"{r['newton_time_to_target_s']:.2f} / {r['mitsuba_time_to_target_s']:.2f}"
               if "rmse_target" in r else "—")
@@ -474,7 +479,8 @@ def report(results: list[dict]) -> None:
         means = (f"{r['mean_newton'] / r['mean_mitsuba']:.4f}" if "mean_newton" in r else "—")
         print(f"| {r['scene']} | {r['variant']} | {r['newton_s']:.2f} | {r['mitsuba_s']:.2f} | "
               f"{r['newton_msps']:.2f} | {r['mitsuba_msps']:.2f} | {r['ratio']:.2f} | {eq} | "
-              f"{agree} | {means} | {r['newton_load_s']:.3f} / {r['mitsuba_load_s']:.3f} |")
+              f"{agree} | {means} | {r['newton_load_s']:.3f} / {r['mitsuba_load_s']:.3f} | "
+              f"{r['newton_bvh_s']:.3f} |")
 
 
 if __name__ == "__main__":

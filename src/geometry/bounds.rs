@@ -5,7 +5,8 @@ use glam::Vec3;
 /// `1 + 2·γ(3)`, the factor by which the slab test widens its exit distance so
 /// that rounding never rejects a box the ray touches (pbrt-v4 §6.8.2, with
 /// `γ(n) = n·u / (1 − n·u)` and `u = 2⁻²⁴` the unit roundoff of `f32`).
-const SLAB_EXIT_WIDEN: f32 = 1.0 + 2.0 * (3.0 * 5.960_464_5e-8) / (1.0 - 3.0 * 5.960_464_5e-8);
+pub(crate) const SLAB_EXIT_WIDEN: f32 =
+    1.0 + 2.0 * (3.0 * 5.960_464_5e-8) / (1.0 - 3.0 * 5.960_464_5e-8);
 
 /// An axis-aligned box `[min, max]` in metres. The empty box has
 /// `min = +∞`, `max = −∞`, so that a union with it changes nothing.

@@ -1,38 +1,57 @@
 //! The scene accelerator: a bounding volume hierarchy over the bounded
 //! primitives, plus a short list of unbounded ones (planes) tested linearly.
 //!
-//! Build ([`build`]): binned surface-area-heuristic splits, large subtrees
-//! in parallel.
+//! Build ([`build`]): a binary tree by binned surface-area-heuristic splits,
+//! large subtrees in parallel, then collapsed into a 4-wide tree (Wald,
+//! Benthin & Boulos 2008, "Getting rid of packets"; Dammertz et al. 2008,
+//! "Shallow bounding volume hierarchies"): each node keeps the boxes of up to
+//! four children, found by opening the binary child of largest surface area
+//! until there are four, as Embree's BVH4 does.
 //!
-//! Layout (pbrt-v4 §7.3.4): nodes are flattened depth-first into one `Vec`, so
-//! an interior node's first child follows it directly and the node stores the
-//! index of its second child; leaves store a range of an index list.
+//! Layout: nodes in one `Vec`, depth-first; a node holds its four child boxes
+//! as structure-of-arrays `Vec4`s (128 bytes, two cache lines), so one SIMD
+//! slab test meets all four; leaves are ranges of an index list.
 //!
-//! Traversal (pbrt-v4 §7.3.5): iterative, with a fixed-size stack on the
-//! program stack (no allocation per ray), the ray's inverse direction
-//! precomputed for the slab tests, and the child on the near side of the split
-//! axis visited first so that the closest hit shrinks `t_max` early.
+//! Traversal: iterative, with a fixed-size stack on the program stack (no
+//! allocation per ray), the ray's inverse direction and per-axis signs
+//! precomputed for the slab tests, the children met pushed far to near so that
+//! the closest hit shrinks `t_far` early, and stacked entries beyond `t_far`
+//! skipped without a box test.
 
 mod build;
 
 use build::{BuildItem, SAH_MAX_DEPTH};
+use glam::{Vec3, Vec4};
+use rayon::prelude::*;
 
-use super::{Aabb, Hit, Primitive, Ray};
+use super::bounds::SLAB_EXIT_WIDEN;
+use super::{watertight, Aabb, Hit, Primitive, Ray, WatertightRay};
 
 /// Largest number of primitives in a leaf.
 const MAX_LEAF_PRIMS: usize = 4;
 
-/// Traversal stack size: the stack holds at most one deferred child per
-/// level. SAH trees are not balanced, so the build bounds the depth: below
-/// [`SAH_MAX_DEPTH`] it splits at the median, which ends a subtree within
-/// ⌈log₂ n⌉ ≤ 32 more levels.
-const STACK_SIZE: usize = SAH_MAX_DEPTH + 33;
+/// Depth bound of the binary tree: SAH trees are not balanced, so the build
+/// bounds the depth: below [`SAH_MAX_DEPTH`] it splits at the median, which
+/// ends a subtree within ⌈log₂ n⌉ ≤ 32 more levels.
+const MAX_BINARY_DEPTH: usize = SAH_MAX_DEPTH + 33;
 
-/// A flattened BVH node (32 bytes).
+/// Traversal stack size for any tree. A 4-wide node stacks at most three
+/// deferred children beside the one taken, so a tree of depth d needs at most
+/// 3d + 1 entries, and every level of the 4-wide tree spans at least one level
+/// of the binary tree it was collapsed from.
+const STACK_SIZE: usize = 3 * MAX_BINARY_DEPTH + 1;
+
+/// Traversal stack size for trees of depth up to 21 (4²¹ leaves, far more
+/// than a scene has), so that the stack a ray clears is 768 bytes, not the
+/// 3.5 KB of [`STACK_SIZE`].
+const SHORT_STACK_SIZE: usize = 64;
+
+/// A node of the binary tree the build makes (32 bytes); collapsed into
+/// [`Node4`]s before traversal.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Node {
     bounds: Aabb,
-    /// Leaf: first slot in `Accel::order`; interior: index of the second child.
+    /// Leaf: first slot in `Accel::slots`; interior: index of the second child.
     offset: u32,
     /// Number of primitives; 0 marks an interior node.
     count: u16,
@@ -40,17 +59,129 @@ struct Node {
     axis: u8,
 }
 
+/// [`Node4::count`] of a child that is itself a node.
+const INTERIOR: u32 = u32::MAX;
+
+/// A node of the 4-wide tree (128 bytes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C, align(64))]
+struct Node4 {
+    /// Lower corners of the four child boxes, per axis (x, y, z); an unused
+    /// slot holds the empty box, which no ray meets.
+    lo: [Vec4; 3],
+    /// Upper corners, per axis.
+    hi: [Vec4; 3],
+    /// Per child: the index of its node, or a leaf's first slot in
+    /// `Accel::slots`.
+    child: [u32; 4],
+    /// Per child: [`INTERIOR`], or the number of primitives in the leaf
+    /// (0 for an unused slot).
+    count: [u32; 4],
+}
+
+/// A deferred child on the traversal stack: the distance where the ray
+/// enters its box, and the child.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    t: f32,
+    child: u32,
+    count: u32,
+}
+
+/// A ray prepared for the 4-wide slab test: origin and inverse direction
+/// splatted per axis, and for each axis whether the direction is negative
+/// (the slab is entered at the box's upper side).
+struct SlabRay {
+    origin: [Vec4; 3],
+    inv_dir: [Vec4; 3],
+    negative: [bool; 3],
+}
+
+impl SlabRay {
+    fn new(ray: &Ray) -> SlabRay {
+        let inv = ray.dir.recip();
+        SlabRay {
+            origin: [0, 1, 2].map(|a| Vec4::splat(ray.origin[a])),
+            inv_dir: [0, 1, 2].map(|a| Vec4::splat(inv[a])),
+            negative: [0, 1, 2].map(|a| inv[a] < 0.0),
+        }
+    }
+}
+
+impl Node4 {
+    /// The slab test (Kay & Kajiya 1986) of all four children: the entry
+    /// distances, and a bit mask of the children met in `[t_min, t_max]`.
+    ///
+    /// A zero direction component makes the inverse ±∞, and with an origin
+    /// exactly on that slab's plane the product is NaN. Every product is the
+    /// first operand of a `max`/`min` whose second operand is never NaN, and
+    /// both `_mm_max_ps` and `f32::max` then return the second: a NaN never
+    /// narrows the interval, so the test may report a touch, never miss one.
+    /// The exit is widened by `1 + 2γ(3)` so that rounding cannot cull a
+    /// grazed box (pbrt-v4 §6.8.2).
+    #[inline(always)]
+    fn slab(&self, ray: &SlabRay, t_min: f32, t_max: f32) -> (Vec4, u32) {
+        let mut t_near = Vec4::splat(t_min);
+        let mut t_far = Vec4::splat(t_max);
+        for axis in 0..3 {
+            let (near, far) = if ray.negative[axis] {
+                (self.hi[axis], self.lo[axis])
+            } else {
+                (self.lo[axis], self.hi[axis])
+            };
+            let o = ray.origin[axis];
+            let inv = ray.inv_dir[axis];
+            t_near = ((near - o) * inv).max(t_near);
+            t_far = ((far - o) * inv * SLAB_EXIT_WIDEN).min(t_far);
+        }
+        (t_near, t_near.cmple(t_far).bitmask())
+    }
+}
+
+/// A primitive in a leaf, in leaf order. A triangle's vertices are copied
+/// here, so that the leaf's triangles are tested from one contiguous run of
+/// memory, with the ray's watertight set-up done once per ray; only the
+/// closest one's [`Primitive`] is read, to make its [`Hit`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Slot {
+    /// World-space vertices, if the primitive is a triangle.
+    triangle: Option<[Vec3; 3]>,
+    /// Index of the primitive in `Accel::prims`.
+    index: u32,
+}
+
 /// Closest-hit and any-hit queries over a list of primitives: a BVH over the
 /// bounded ones and a linear list of planes.
 #[derive(Debug, Clone)]
 pub struct Accel {
     prims: Vec<Primitive>,
-    nodes: Vec<Node>,
-    /// Indices into `prims`, in leaf order.
-    order: Vec<u32>,
+    nodes: Vec<Node4>,
+    /// The leaves' primitives, in leaf order.
+    slots: Vec<Slot>,
     /// Indices of the unbounded primitives (planes).
     unbounded: Vec<u32>,
     bounds: Aabb,
+    /// Stack entries a traversal can need: 3 × depth + 1.
+    stack_need: usize,
+}
+
+/// The build's input for `prims`: an item per bounded primitive, the indices
+/// of the unbounded ones, and the bounds of the bounded ones.
+fn build_items(prims: &[Primitive]) -> (Vec<BuildItem>, Vec<u32>, Aabb) {
+    let mut items = Vec::with_capacity(prims.len());
+    let mut unbounded = Vec::new();
+    let mut bounds = Aabb::EMPTY;
+    for (i, prim) in prims.iter().enumerate() {
+        let index = i as u32;
+        match prim.bounds() {
+            Some(b) => {
+                bounds = bounds.union(&b);
+                items.push(BuildItem::new(index, &b));
+            }
+            None => unbounded.push(index),
+        }
+    }
+    (items, unbounded, bounds)
 }
 
 impl Accel {
@@ -64,55 +195,84 @@ impl Accel {
 
     /// [`Accel::new`] with SAH splits in the top `sah_levels` levels only.
     fn with_sah_levels(prims: Vec<Primitive>, sah_levels: usize) -> Accel {
-        let mut items = Vec::with_capacity(prims.len());
-        let mut unbounded = Vec::new();
-        for (i, prim) in prims.iter().enumerate() {
-            let index = i as u32;
-            match prim.bounds() {
-                Some(bounds) => items.push(BuildItem {
-                    index,
-                    bounds,
-                    centroid: bounds.centroid(),
-                }),
-                None => unbounded.push(index),
-            }
-        }
-        let bounds = items.iter().fold(Aabb::EMPTY, |b, it| b.union(&it.bounds));
-        let (nodes, order) = if items.is_empty() {
+        let (mut items, unbounded, bounds) = build_items(&prims);
+        let (nodes, slots) = if items.is_empty() {
             (Vec::new(), Vec::new())
         } else {
             let tree = build::build(&mut items, sah_levels);
-            (tree.nodes, tree.order)
+            drop(items);
+            let slot = |&index: &u32| Slot {
+                triangle: match &prims[index as usize] {
+                    Primitive::Triangle(tri) => Some(tri.vertices()),
+                    _ => None,
+                },
+                index,
+            };
+            let slots = tree.order.par_iter().map(slot).collect();
+            (collapse(&tree.nodes), slots)
+        };
+        let stack_need = if nodes.is_empty() {
+            0
+        } else {
+            3 * depth4(&nodes, 0) + 1
         };
         Accel {
             prims,
             nodes,
-            order,
+            slots,
             unbounded,
             bounds,
+            stack_need,
         }
     }
 
     /// The closest intersection with `t` in `(t_min, t_max)`, with
     /// [`Hit::prim`] set to the primitive's index in the list given to
     /// [`Accel::new`].
+    ///
+    /// Never inlined: the traversal stack lives in this function's frame,
+    /// not in the frame of a recursive caller (the Whitted tree).
+    #[inline(never)]
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         let mut closest: Option<Hit> = None;
         let mut t_far = t_max;
-        let mut test = |index: u32, t_far: &mut f32| {
-            if let Some(mut hit) = self.prims[index as usize].intersect(ray, t_min, *t_far) {
-                hit.prim = index;
-                *t_far = hit.t;
-                closest = Some(hit);
-            }
-        };
         for &index in &self.unbounded {
-            test(index, &mut t_far);
+            if let Some(hit) = self.prims[index as usize].intersect(ray, t_min, t_far) {
+                t_far = hit.t;
+                closest = Some(Hit { prim: index, ..hit });
+            }
         }
-        self.traverse(ray, t_min, &mut t_far, |index, t_far| {
-            test(index, t_far);
+        // The closest triangle is kept as (index, t, barycentrics) and made
+        // into a hit once, at the end
+        let mut triangle: Option<(u32, f32, [f32; 3])> = None;
+        // The ray's set-up for triangles, made at the first one met
+        let mut w: Option<WatertightRay> = None;
+        self.traverse(ray, t_min, &mut t_far, |slot, t_far| {
+            if let Some(p) = &slot.triangle {
+                let w = w.get_or_insert_with(|| WatertightRay::new(ray));
+                if let Some((t, b)) = watertight(w, p, t_min, *t_far) {
+                    *t_far = t;
+                    triangle = Some((slot.index, t, b));
+                }
+            } else if let Some(hit) = self.prims[slot.index as usize].intersect(ray, t_min, *t_far)
+            {
+                *t_far = hit.t;
+                triangle = None;
+                closest = Some(Hit {
+                    prim: slot.index,
+                    ..hit
+                });
+            }
             false
         });
+        if let Some((index, t, b)) = triangle {
+            if let Primitive::Triangle(tri) = &self.prims[index as usize] {
+                closest = Some(Hit {
+                    prim: index,
+                    ..tri.hit_at(t, b)
+                });
+            }
+        }
         closest
     }
 
@@ -125,14 +285,24 @@ impl Accel {
     /// Whether anything but the primitive with index `skip` is hit with `t`
     /// in `(t_min, t_max)`: a shadow ray towards a light that is itself a
     /// primitive looks a little past the point it aims at, and the light
-    /// does not block itself.
+    /// does not block itself. Never inlined, as [`Accel::intersect`].
+    #[inline(never)]
     pub fn occluded_except(&self, ray: &Ray, t_min: f32, t_max: f32, skip: Option<u32>) -> bool {
         let blocks = |index: u32, t_far: f32| {
             Some(index) != skip && self.prims[index as usize].occluded(ray, t_min, t_far)
         };
+        if self.unbounded.iter().any(|&index| blocks(index, t_max)) {
+            return true;
+        }
+        let mut w: Option<WatertightRay> = None;
         let mut t_far = t_max;
-        self.unbounded.iter().any(|&index| blocks(index, t_max))
-            || self.traverse(ray, t_min, &mut t_far, |index, t_far| blocks(index, *t_far))
+        self.traverse(ray, t_min, &mut t_far, |slot, t_far| match &slot.triangle {
+            Some(p) => {
+                let w = w.get_or_insert_with(|| WatertightRay::new(ray));
+                Some(slot.index) != skip && watertight(w, p, t_min, *t_far).is_some()
+            }
+            None => blocks(slot.index, *t_far),
+        })
     }
 
     /// The primitive with index `idx` in the list given to [`Accel::new`],
@@ -155,54 +325,164 @@ impl Accel {
         self.bounds
     }
 
-    /// Walks the BVH, calling `visit(prim_index, &mut t_far)` for each
-    /// primitive in a leaf the ray reaches within `[t_min, t_far]`; `visit`
+    /// Walks the BVH, calling `visit(slot, &mut t_far)` for each primitive
+    /// in a leaf the ray reaches within `[t_min, t_far]`; `visit`
     /// may shrink `t_far`, and returning `true` stops the walk (and makes
     /// `traverse` return `true`).
     #[inline]
-    fn traverse<F>(&self, ray: &Ray, t_min: f32, t_far: &mut f32, mut visit: F) -> bool
+    fn traverse<F>(&self, ray: &Ray, t_min: f32, t_far: &mut f32, visit: F) -> bool
     where
-        F: FnMut(u32, &mut f32) -> bool,
+        F: FnMut(&Slot, &mut f32) -> bool,
     {
         if self.nodes.is_empty() {
-            return false;
-        }
-        let inv_dir = ray.dir.recip();
-        let dir_is_neg = [inv_dir.x < 0.0, inv_dir.y < 0.0, inv_dir.z < 0.0];
-        let mut stack = [0u32; STACK_SIZE];
-        let mut depth = 0usize;
-        let mut current = 0usize;
-        loop {
-            let node = &self.nodes[current];
-            if node.bounds.intersects(ray.origin, inv_dir, t_min, *t_far) {
-                if node.count > 0 {
-                    // Leaf: test its primitives
-                    let first = node.offset as usize;
-                    for &index in &self.order[first..first + node.count as usize] {
-                        if visit(index, t_far) {
-                            return true;
-                        }
-                    }
-                } else {
-                    // Interior: descend into the near child, defer the far one
-                    let (near, far) = if dir_is_neg[node.axis as usize] {
-                        (node.offset as usize, current + 1)
-                    } else {
-                        (current + 1, node.offset as usize)
-                    };
-                    stack[depth] = far as u32;
-                    depth += 1;
-                    current = near;
-                    continue;
-                }
-            }
-            if depth == 0 {
-                return false;
-            }
-            depth -= 1;
-            current = stack[depth] as usize;
+            false
+        } else if self.stack_need <= SHORT_STACK_SIZE {
+            self.walk::<SHORT_STACK_SIZE, F>(ray, t_min, t_far, visit)
+        } else {
+            self.walk::<STACK_SIZE, F>(ray, t_min, t_far, visit)
         }
     }
+
+    /// [`Accel::traverse`] with a stack of `N` entries (at least
+    /// `self.stack_need`).
+    #[inline]
+    fn walk<const N: usize, F>(&self, ray: &Ray, t_min: f32, t_far: &mut f32, mut visit: F) -> bool
+    where
+        F: FnMut(&Slot, &mut f32) -> bool,
+    {
+        let slab_ray = SlabRay::new(ray);
+        let mut stack = [Entry {
+            t: 0.0,
+            child: 0,
+            count: 0,
+        }; N];
+        stack[0] = Entry {
+            t: t_min,
+            child: 0,
+            count: INTERIOR,
+        };
+        let mut depth = 1usize;
+        while depth > 0 {
+            depth -= 1;
+            let entry = stack[depth];
+            if entry.t > *t_far {
+                // A closer hit was found since this child was stacked
+                continue;
+            }
+            if entry.count != INTERIOR {
+                let first = entry.child as usize;
+                for slot in &self.slots[first..first + entry.count as usize] {
+                    if visit(slot, t_far) {
+                        return true;
+                    }
+                }
+                continue;
+            }
+            let node = &self.nodes[entry.child as usize];
+            let (t_near, mut mask) = node.slab(&slab_ray, t_min, *t_far);
+            // Stack the children met, the nearest last (popped first): an
+            // insertion sort of at most four, by entry distance, descending
+            let base = depth;
+            while mask != 0 {
+                let i = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let new = Entry {
+                    t: t_near[i],
+                    child: node.child[i],
+                    count: node.count[i],
+                };
+                let mut slot = depth;
+                while slot > base && stack[slot - 1].t < new.t {
+                    stack[slot] = stack[slot - 1];
+                    slot -= 1;
+                }
+                stack[slot] = new;
+                depth += 1;
+            }
+        }
+        false
+    }
+}
+
+/// The depth of the 4-wide subtree at `node` (1 for a node of leaves).
+fn depth4(nodes: &[Node4], node: usize) -> usize {
+    let below = (0..4)
+        .filter(|&i| nodes[node].count[i] == INTERIOR)
+        .map(|i| depth4(nodes, nodes[node].child[i] as usize))
+        .max();
+    1 + below.unwrap_or(0)
+}
+
+/// Collapses the binary tree `binary` (node 0 its root) into a 4-wide one,
+/// depth-first.
+fn collapse(binary: &[Node]) -> Vec<Node4> {
+    let mut nodes = Vec::with_capacity(binary.len() / 2 + 1);
+    let root = &binary[0];
+    if root.count > 0 {
+        // A single leaf: one node with one child
+        let mut node = empty_node4();
+        set_child(&mut node, 0, root, root.offset, root.count as u32);
+        nodes.push(node);
+    } else {
+        collapse_into(binary, 0, &mut nodes);
+    }
+    nodes
+}
+
+/// A node with four unused slots.
+fn empty_node4() -> Node4 {
+    Node4 {
+        lo: [Vec4::INFINITY; 3],
+        hi: [Vec4::NEG_INFINITY; 3],
+        child: [0; 4],
+        count: [0; 4],
+    }
+}
+
+fn set_child(node: &mut Node4, slot: usize, of: &Node, child: u32, count: u32) {
+    for axis in 0..3 {
+        node.lo[axis][slot] = of.bounds.min[axis];
+        node.hi[axis][slot] = of.bounds.max[axis];
+    }
+    node.child[slot] = child;
+    node.count[slot] = count;
+}
+
+/// Appends the 4-wide node for the binary interior node `at`, then its
+/// subtrees; returns its index.
+fn collapse_into(binary: &[Node], at: usize, nodes: &mut Vec<Node4>) -> u32 {
+    let children_of = |i: usize| [i + 1, binary[i].offset as usize];
+    // Open the interior child of largest surface area until there are four
+    let mut kids = [0usize; 4];
+    kids[..2].copy_from_slice(&children_of(at));
+    let mut len = 2;
+    while len < 4 {
+        let widest = (0..len)
+            .filter(|&slot| binary[kids[slot]].count == 0)
+            .max_by(|&a, &b| {
+                let area = |slot: usize| binary[kids[slot]].bounds.surface_area();
+                area(a).total_cmp(&area(b))
+            });
+        let Some(slot) = widest else { break };
+        let [first, second] = children_of(kids[slot]);
+        kids.copy_within(slot + 1..len, slot + 2);
+        kids[slot] = first;
+        kids[slot + 1] = second;
+        len += 1;
+    }
+    let kids = &kids[..len];
+    let here = nodes.len();
+    nodes.push(empty_node4());
+    for (slot, &k) in kids.iter().enumerate() {
+        let n = &binary[k];
+        let (child, count) = if n.count > 0 {
+            (n.offset, n.count as u32)
+        } else {
+            (collapse_into(binary, k, nodes), INTERIOR)
+        };
+        set_child(&mut nodes[here], slot, n, child, count);
+    }
+    here as u32
 }
 
 #[cfg(test)]
@@ -335,6 +615,12 @@ mod tests {
         }
     }
 
+    /// The binary tree the build makes for `prims`, before the collapse.
+    fn binary_tree(prims: &[Primitive], sah_levels: usize) -> build::Subtree {
+        let (mut items, ..) = build_items(prims);
+        build::build(&mut items, sah_levels)
+    }
+
     /// The depth of the subtree at `node`.
     fn depth(nodes: &[Node], node: usize) -> usize {
         if nodes[node].count > 0 {
@@ -366,11 +652,11 @@ mod tests {
         prims.extend(
             (0..10).map(|_| tiny_box(Vec3::new(rng.gen_range(10.0..11.0), rng.gen(), rng.gen()))),
         );
-        let accel = Accel::new(prims);
-        let root = accel.nodes[0];
+        let tree = binary_tree(&prims, SAH_MAX_DEPTH);
+        let root = tree.nodes[0];
         let (a, b) = (
-            accel.nodes[1].bounds,
-            accel.nodes[root.offset as usize].bounds,
+            tree.nodes[1].bounds,
+            tree.nodes[root.offset as usize].bounds,
         );
         let (near, far) = if a.max.x < b.max.x { (a, b) } else { (b, a) };
         assert!(near.max.x < 1.1 && far.min.x > 9.9, "{near:?} {far:?}");
@@ -401,12 +687,18 @@ mod tests {
             .num_threads(4)
             .build()
             .unwrap();
+        let (ta, tb) = (
+            one.install(|| binary_tree(&prims, SAH_MAX_DEPTH)),
+            many.install(|| binary_tree(&prims, SAH_MAX_DEPTH)),
+        );
+        assert_eq!(ta.nodes, tb.nodes);
+        assert_eq!(ta.order, tb.order);
         let a = one.install(|| Accel::new(prims.clone()));
         let b = many.install(|| Accel::new(prims));
         assert_eq!(a.nodes, b.nodes);
-        assert_eq!(a.order, b.order);
+        assert_eq!(a.slots, b.slots);
         // Every primitive is in exactly one leaf
-        let mut seen = a.order.clone();
+        let mut seen: Vec<u32> = a.slots.iter().map(|s| s.index).collect();
         seen.sort_unstable();
         assert!(seen.iter().enumerate().all(|(i, &k)| i as u32 == k));
     }
@@ -418,8 +710,8 @@ mod tests {
         // traversal stack's size assumes; and the tree is still right
         let mut rng = Pcg64::seed_from_u64(9);
         let prims = random_scene(&mut rng, 2000);
+        let d = depth(&binary_tree(&prims, 3).nodes, 0);
         let accel = Accel::with_sah_levels(prims.clone(), 3);
-        let d = depth(&accel.nodes, 0);
         assert!(d <= 3 + 11 + 1, "depth {d}");
         for _ in 0..500 {
             let ray = Ray::new(
@@ -432,8 +724,99 @@ mod tests {
             );
         }
         // With no SAH level at all it is the balanced median tree
-        let median = Accel::with_sah_levels(prims, 0);
-        assert!(depth(&median.nodes, 0) <= 11 + 1);
+        assert!(depth(&binary_tree(&prims, 0).nodes, 0) <= 11 + 1);
+    }
+
+    /// The boxes of a 4-wide subtree, each child's box holding everything
+    /// below it; returns the primitives found.
+    fn check_subtree(accel: &Accel, node: usize, inside: &Aabb, found: &mut Vec<u32>) {
+        let n = &accel.nodes[node];
+        for slot in 0..4 {
+            let b = Aabb {
+                min: Vec3::new(n.lo[0][slot], n.lo[1][slot], n.lo[2][slot]),
+                max: Vec3::new(n.hi[0][slot], n.hi[1][slot], n.hi[2][slot]),
+            };
+            if n.count[slot] == 0 {
+                assert!(b.is_empty(), "an unused slot must hold the empty box");
+                continue;
+            }
+            assert!(
+                inside.union(&b) == *inside,
+                "child box {b:?} outside {inside:?}"
+            );
+            if n.count[slot] == INTERIOR {
+                check_subtree(accel, n.child[slot] as usize, &b, found);
+            } else {
+                let first = n.child[slot] as usize;
+                for s in &accel.slots[first..first + n.count[slot] as usize] {
+                    let pb = accel.prims[s.index as usize].bounds().unwrap();
+                    assert!(b.union(&pb) == b, "primitive {pb:?} outside its leaf {b:?}");
+                    found.push(s.index);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_four_wide_tree_holds_every_primitive_once_inside_its_boxes() {
+        let mut rng = Pcg64::seed_from_u64(21);
+        let prims = random_scene(&mut rng, 1000);
+        let bounded = prims.iter().filter(|p| p.bounds().is_some()).count();
+        let accel = Accel::new(prims.clone());
+        let mut found = Vec::new();
+        check_subtree(&accel, 0, &accel.bounds(), &mut found);
+        found.sort_unstable();
+        assert_eq!(found.len(), bounded);
+        assert!(
+            found.windows(2).all(|w| w[0] < w[1]),
+            "a primitive in two leaves"
+        );
+        // Collapsing shares the binary tree's leaves among fewer nodes:
+        // about a third of its interior nodes, as each 4-wide node replaces
+        // three binary ones where the tree is full
+        let binary_interior = binary_tree(&prims, SAH_MAX_DEPTH)
+            .nodes
+            .iter()
+            .filter(|n| n.count == 0)
+            .count();
+        assert!(
+            accel.nodes.len() * 2 < binary_interior,
+            "{} 4-wide nodes for {binary_interior} binary ones",
+            accel.nodes.len()
+        );
+        assert!(accel.stack_need <= SHORT_STACK_SIZE);
+        // A single primitive: one node with one leaf
+        let one = Accel::new(vec![tiny_box(Vec3::ONE)]);
+        assert_eq!(one.nodes.len(), 1);
+        assert_eq!(one.nodes[0].count, [1, 0, 0, 0]);
+    }
+
+    #[test]
+    fn a_ray_in_the_plane_of_a_box_face_meets_the_box() {
+        // Direction component 0 and origin on the slab's plane: the product
+        // (bound − origin) · ∞ is NaN there, which must not narrow the
+        // interval (for either face, and either sign of zero)
+        let mut node = empty_node4();
+        let unit = Node {
+            bounds: Aabb::new(Vec3::ZERO, Vec3::ONE),
+            offset: 0,
+            count: 1,
+            axis: 0,
+        };
+        set_child(&mut node, 2, &unit, 0, 1);
+        for y in [0.0, 1.0] {
+            for dy in [0.0f32, -0.0] {
+                let ray = Ray::new(Vec3::new(-1.0, y, 0.5), Vec3::new(1.0, dy, 0.0));
+                let (t, mask) = node.slab(&SlabRay::new(&ray), 0.0, f32::INFINITY);
+                assert_eq!(mask, 0b100, "y = {y}, dy = {dy}");
+                assert_eq!(t[2], 1.0);
+            }
+        }
+        // Just outside the face, and a box beyond t_max: missed
+        let above = Ray::new(Vec3::new(-1.0, 1.0 + 1e-6, 0.5), Vec3::X);
+        assert_eq!(node.slab(&SlabRay::new(&above), 0.0, f32::INFINITY).1, 0);
+        let short = Ray::new(Vec3::new(-1.0, 0.5, 0.5), Vec3::X);
+        assert_eq!(node.slab(&SlabRay::new(&short), 0.0, 0.5).1, 0);
     }
 
     #[test]

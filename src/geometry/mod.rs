@@ -58,4 +58,4 @@ pub use ray::{offset_origin, Ray, DEFAULT_EPS_SCALE};
 pub use shape::{Hit, Primitive, INSIDE_PROBE};
 pub use sphere::Sphere;
 pub use transform::Transform;
-pub use triangle::Triangle;
+pub use triangle::{watertight, Triangle, WatertightRay};

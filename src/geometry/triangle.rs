@@ -104,55 +104,7 @@ impl Triangle {
     /// `[b0, b1, b2]` (weights of `v0`, `v1`, `v2`).
     #[inline]
     fn solve(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<(f32, [f32; 3])> {
-        // Permute axes so that the ray's largest direction component is z
-        let d_abs = ray.dir.abs();
-        let kz = if d_abs.x > d_abs.y && d_abs.x > d_abs.z {
-            0
-        } else if d_abs.y > d_abs.z {
-            1
-        } else {
-            2
-        };
-        let (kx, ky) = ((kz + 1) % 3, (kz + 2) % 3);
-        let perm = |v: Vec3| Vec3::new(v[kx], v[ky], v[kz]);
-        let d = perm(ray.dir);
-        if d.z == 0.0 {
-            return None;
-        }
-        // Translate to the ray origin and shear so that the ray is +z
-        let (sx, sy, sz) = (-d.x / d.z, -d.y / d.z, 1.0 / d.z);
-        let q = self.p.map(|v| {
-            let v = perm(v - ray.origin);
-            Vec3::new(v.x + sx * v.z, v.y + sy * v.z, v.z * sz)
-        });
-        // Edge functions; e_i is the signed area opposite vertex i
-        let mut e = [
-            q[1].x * q[2].y - q[1].y * q[2].x,
-            q[2].x * q[0].y - q[2].y * q[0].x,
-            q[0].x * q[1].y - q[0].y * q[1].x,
-        ];
-        // Fall back to double precision exactly on an edge (Woop et al. §3)
-        if e.contains(&0.0) {
-            let f = |a: usize, b: usize| {
-                (q[a].x as f64 * q[b].y as f64 - q[a].y as f64 * q[b].x as f64) as f32
-            };
-            e = [f(1, 2), f(2, 0), f(0, 1)];
-        }
-        let any_neg = e.iter().any(|&x| x < 0.0);
-        let any_pos = e.iter().any(|&x| x > 0.0);
-        if any_neg && any_pos {
-            return None;
-        }
-        let det = e[0] + e[1] + e[2];
-        if det == 0.0 {
-            return None;
-        }
-        // Interpolate the scaled depths: t = Σ e_i z_i / det
-        let t = (e[0] * q[0].z + e[1] * q[1].z + e[2] * q[2].z) / det;
-        if !(t > t_min && t < t_max) {
-            return None;
-        }
-        Some((t, [e[0] / det, e[1] / det, e[2] / det]))
+        watertight(&WatertightRay::new(ray), &self.p, t_min, t_max)
     }
 
     /// The intersection with `t` in `(t_min, t_max)`, from either side. The
@@ -161,6 +113,12 @@ impl Triangle {
     /// them `(b1, b2)`, the barycentric weights of `v1` and `v2`.
     pub fn intersect(&self, ray: &Ray, t_min: f32, t_max: f32) -> Option<Hit> {
         let (t, b) = self.solve(ray, t_min, t_max)?;
+        Some(self.hit_at(t, b))
+    }
+
+    /// The hit at ray parameter `t` with barycentrics `b`, as found by
+    /// [`watertight`] (see [`Triangle::intersect`]).
+    pub fn hit_at(&self, t: f32, b: [f32; 3]) -> Hit {
         let p = b[0] * self.p[0] + b[1] * self.p[1] + b[2] * self.p[2];
         // Interpolate the vertex normals, on the front-face side
         let n_shading = match self.normals {
@@ -176,7 +134,7 @@ impl Triangle {
             }
             None => self.n_geom,
         };
-        Some(Hit {
+        Hit {
             t,
             p,
             n_geom: self.n_geom,
@@ -186,7 +144,7 @@ impl Triangle {
                 None => Vec2::new(b[1], b[2]),
             },
             prim: 0,
-        })
+        }
     }
 
     /// Whether the ray meets the triangle with `t` in `(t_min, t_max)`.
@@ -198,6 +156,90 @@ impl Triangle {
     pub fn bounds(&self) -> Aabb {
         Aabb::new(self.p[0], self.p[1]).union_point(self.p[2])
     }
+}
+
+/// A ray prepared for [`watertight`] (Woop et al. 2013 §3): the axes
+/// permuted so that its largest direction component is z, and the shear that
+/// maps its direction onto +z. It depends on the ray alone, so the
+/// accelerator computes it once per ray, not once per triangle.
+#[derive(Debug, Clone, Copy)]
+pub struct WatertightRay {
+    origin: Vec3,
+    /// The permutation: world axes that become x, y and z.
+    k: [usize; 3],
+    /// Shear `(−d_x / d_z, −d_y / d_z, 1 / d_z)` of the permuted direction;
+    /// `None` where `d_z` is 0 (a zero or NaN direction), which meets nothing.
+    shear: Option<Vec3>,
+}
+
+impl WatertightRay {
+    /// The prepared form of `ray`.
+    #[inline]
+    pub fn new(ray: &Ray) -> WatertightRay {
+        let d_abs = ray.dir.abs();
+        let kz = if d_abs.x > d_abs.y && d_abs.x > d_abs.z {
+            0
+        } else if d_abs.y > d_abs.z {
+            1
+        } else {
+            2
+        };
+        let k = [(kz + 1) % 3, (kz + 2) % 3, kz];
+        let d = Vec3::new(ray.dir[k[0]], ray.dir[k[1]], ray.dir[k[2]]);
+        WatertightRay {
+            origin: ray.origin,
+            k,
+            shear: (d.z != 0.0).then(|| Vec3::new(-d.x / d.z, -d.y / d.z, 1.0 / d.z)),
+        }
+    }
+}
+
+/// Woop, Benthin & Wald 2013: where the prepared ray `w` meets the triangle
+/// with world-space vertices `p`, as the hit `t` in `(t_min, t_max)` and the
+/// barycentrics `[b0, b1, b2]` (weights of `p[0]`, `p[1]`, `p[2]`).
+#[inline]
+pub fn watertight(
+    w: &WatertightRay,
+    p: &[Vec3; 3],
+    t_min: f32,
+    t_max: f32,
+) -> Option<(f32, [f32; 3])> {
+    let s = w.shear?;
+    let [kx, ky, kz] = w.k;
+    // Translate to the ray origin, permute, and shear so that the ray is +z
+    let q = p.map(|v| {
+        let v = v - w.origin;
+        let v = Vec3::new(v[kx], v[ky], v[kz]);
+        Vec3::new(v.x + s.x * v.z, v.y + s.y * v.z, v.z * s.z)
+    });
+    // Edge functions; e_i is the signed area opposite vertex i
+    let mut e = [
+        q[1].x * q[2].y - q[1].y * q[2].x,
+        q[2].x * q[0].y - q[2].y * q[0].x,
+        q[0].x * q[1].y - q[0].y * q[1].x,
+    ];
+    // Fall back to double precision exactly on an edge (Woop et al. §3)
+    if e.contains(&0.0) {
+        let f = |a: usize, b: usize| {
+            (q[a].x as f64 * q[b].y as f64 - q[a].y as f64 * q[b].x as f64) as f32
+        };
+        e = [f(1, 2), f(2, 0), f(0, 1)];
+    }
+    let any_neg = e.iter().any(|&x| x < 0.0);
+    let any_pos = e.iter().any(|&x| x > 0.0);
+    if any_neg && any_pos {
+        return None;
+    }
+    let det = e[0] + e[1] + e[2];
+    if det == 0.0 {
+        return None;
+    }
+    // Interpolate the scaled depths: t = Σ e_i z_i / det
+    let t = (e[0] * q[0].z + e[1] * q[1].z + e[2] * q[2].z) / det;
+    if !(t > t_min && t < t_max) {
+        return None;
+    }
+    Some((t, [e[0] / det, e[1] / det, e[2] / det]))
 }
 
 #[cfg(test)]

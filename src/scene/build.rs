@@ -156,7 +156,9 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         object_frames.push(xf);
     }
 
+    let accel_start = std::time::Instant::now();
     let accel = Accel::new(prims);
+    let accel_seconds = accel_start.elapsed().as_secs_f64();
     let mut settings = settings;
     if let Some(c) = settings.caustics.as_mut() {
         if c.radius == 0.0 {
@@ -167,6 +169,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         settings,
         camera,
         accel,
+        accel_seconds,
         surfaces,
         object_frames,
         materials,

@@ -219,6 +219,9 @@ pub struct Scene {
     pub camera: Camera,
     /// All primitives (objects and sphere lights) in a BVH.
     pub accel: Accel,
+    /// Wall-clock seconds that building `accel` took (the render summary
+    /// reports it apart from reading the scene and its meshes).
+    pub accel_seconds: f64,
     /// Per primitive (same index as in `accel`), what it is made of.
     pub surfaces: Vec<Surface>,
     /// Per object (index in `[[objects]]`), its object-to-world transform:
