@@ -46,6 +46,11 @@ const STACK_SIZE: usize = 3 * MAX_BINARY_DEPTH + 1;
 /// 3.5 KB of [`STACK_SIZE`].
 const SHORT_STACK_SIZE: usize = 64;
 
+/// Traversal stack size for trees of depth up to 5 (up to 1024 leaves, a
+/// scene of a few dozen shapes), whose 192 bytes are cleared without a
+/// `memset` call.
+const TINY_STACK_SIZE: usize = 16;
+
 /// A node of the binary tree the build makes (32 bytes); collapsed into
 /// [`Node4`]s before traversal.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -336,6 +341,8 @@ impl Accel {
     {
         if self.nodes.is_empty() {
             false
+        } else if self.stack_need <= TINY_STACK_SIZE {
+            self.walk::<TINY_STACK_SIZE, F>(ray, t_min, t_far, visit)
         } else if self.stack_need <= SHORT_STACK_SIZE {
             self.walk::<SHORT_STACK_SIZE, F>(ray, t_min, t_far, visit)
         } else {
