@@ -36,9 +36,19 @@ impl Checker {
     /// True on the squares where ⌊u/size⌋ + ⌊v/size⌋ is odd.
     #[inline]
     pub fn is_odd(&self, uv: Vec2) -> bool {
-        let cell = (uv / self.size).floor();
-        (cell.x as i64 + cell.y as i64).rem_euclid(2) == 1
+        let cell = uv / self.size;
+        floor_i64(cell.x).wrapping_add(floor_i64(cell.y)) & 1 == 1
     }
+}
+
+/// ⌊x⌋ as an integer (saturating at the ends of `i64`, 0 for NaN), without
+/// libm: `f32::floor` is a `floorf` call on x86-64 without SSE4.1, and the
+/// checker is looked up several times per path vertex.
+#[inline]
+fn floor_i64(x: f32) -> i64 {
+    let t = x as i64;
+    // Truncation rounds negative non-integers up: one less for those
+    t.saturating_sub(((t as f32) > x) as i64)
 }
 
 /// The diffuse colour at `uv`: `base`, or the checker's on its odd squares.
@@ -65,5 +75,30 @@ mod tests {
         assert!(c.is_odd(Vec2::new(-0.1, 0.1)));
         assert!(!c.is_odd(Vec2::new(-0.1, -0.1)));
         assert!(!c.is_odd(Vec2::new(1.1, 0.1)));
+    }
+
+    #[test]
+    fn floor_agrees_with_f32_floor() {
+        for x in [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            2.999_999_8,
+            -2.999_999_8,
+            1e7 + 0.5,
+            -1e7 - 0.5,
+            3e9,
+            -3e9,
+            1e30,
+            -1e30,
+        ] {
+            assert_eq!(floor_i64(x), x.floor() as i64, "{x}");
+        }
+        assert_eq!(floor_i64(f32::INFINITY), i64::MAX);
+        assert_eq!(floor_i64(f32::NEG_INFINITY), i64::MIN);
+        assert_eq!(floor_i64(f32::NAN), 0);
     }
 }

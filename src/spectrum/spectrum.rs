@@ -142,6 +142,22 @@ impl Grid {
         let f = x - i as f32;
         self.0[i] + f * (self.0[i + 1] - self.0[i])
     }
+
+    /// [`Grid::eval`] at four wavelengths, the arithmetic 4-wide (the same
+    /// operations, so the same values lane by lane).
+    #[inline]
+    pub fn eval4(&self, lambda_nm: Vec4) -> Vec4 {
+        let x = lambda_nm - Vec4::splat(TABLE_LAMBDA_MIN_NM);
+        let inside = x.cmpge(Vec4::ZERO) & x.cmple(Vec4::splat((TABLE_LEN - 1) as f32));
+        // max(0) sends the lanes outside (and NaN) to a valid index
+        let i = x
+            .to_array()
+            .map(|x| (x.max(0.0) as usize).min(TABLE_LEN - 2));
+        let lo = Vec4::from_array(i.map(|i| self.0[i]));
+        let hi = Vec4::from_array(i.map(|i| self.0[i + 1]));
+        let f = x - Vec4::from_array(i.map(|i| i as f32));
+        Vec4::select(inside, lo + f * (hi - lo), Vec4::ZERO)
+    }
 }
 
 /// A spectral distribution: a [`SpectrumKind`] times a scale.
@@ -357,7 +373,14 @@ impl Spectrum {
         match &self.kind {
             SpectrumKind::Constant(c) => SampledSpectrum::splat(c * self.scale),
             SpectrumKind::RgbReflectance(s) => SampledSpectrum(s.eval4(wl.lambda) * self.scale),
-            _ => SampledSpectrum(Vec4::from_array(wl.lambda.to_array().map(|l| self.eval(l)))),
+            SpectrumKind::Illuminant { grid, .. }
+            | SpectrumKind::Blackbody { grid, .. }
+            | SpectrumKind::RgbIlluminant { grid, .. } => {
+                SampledSpectrum(grid.eval4(wl.lambda) * self.scale)
+            }
+            SpectrumKind::Tabulated { .. } => {
+                SampledSpectrum(Vec4::from_array(wl.lambda.to_array().map(|l| self.eval(l))))
+            }
         }
     }
 
@@ -424,6 +447,36 @@ mod tests {
             let peak = 2.897_771_955e6 / t;
             let b = |l: f64| planck(l, t);
             assert!(b(peak) > b(peak - 0.5) && b(peak) > b(peak + 0.5));
+        }
+    }
+
+    #[test]
+    fn four_wide_grid_lookups_equal_the_scalar_ones() {
+        // Inside the table, at its ends, just outside, and NaN
+        let spectra = [
+            Spectrum::named_illuminant("D65")
+                .unwrap()
+                .scaled(3.0)
+                .unwrap(),
+            Spectrum::blackbody(2700.0).unwrap(),
+            Spectrum::rgb_illuminant([0.2, 0.5, 0.9]).unwrap(),
+        ];
+        let lanes = [
+            [360.0, 361.5, 550.25, 830.0],
+            [359.99, 830.01, f32::NAN, 700.0],
+            [-5.0, 1e9, 400.0, 829.999],
+        ];
+        for s in &spectra {
+            for l in lanes {
+                let wl = SampledWavelengths {
+                    lambda: Vec4::from_array(l),
+                    pdf: Vec4::ONE,
+                };
+                let four = s.sample(&wl).0.to_array();
+                for k in 0..4 {
+                    assert_eq!(four[k].to_bits(), s.eval(l[k]).to_bits(), "{} nm", l[k]);
+                }
+            }
         }
     }
 
