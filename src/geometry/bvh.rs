@@ -10,7 +10,8 @@
 //!
 //! Layout: nodes in one `Vec`, depth-first; a node holds its four child boxes
 //! as structure-of-arrays `Vec4`s (128 bytes, two cache lines), so one SIMD
-//! slab test meets all four; leaves are ranges of an index list.
+//! slab test meets all four; leaves are ranges of a list of slots, each a
+//! primitive's index and, for a triangle, a copy of its vertices.
 //!
 //! Traversal: iterative, with a fixed-size stack on the program stack (no
 //! allocation per ray), the ray's inverse direction and per-axis signs

@@ -17,7 +17,7 @@
 //! Each bucket also keeps the bounds of its primitives' centroids, so the
 //! binning pass yields both children's bounds and centroid bounds: a level
 //! of the tree costs two passes over its primitives (binning, partition), and
-//! the primitives are 32-byte SIMD boxes (Wald 2007 §3; Embree's `PrimRef`).
+//! the primitives are 32-byte SIMD boxes (as Embree's `PrimRef`).
 //!
 //! The tree does not depend on the number of threads: the parallel build
 //! makes the same splits and lays the nodes out in the same depth-first
