@@ -9,6 +9,7 @@
 //! `indices.len() / 3`.
 
 use glam::{Vec2, Vec3};
+use rayon::prelude::*;
 
 use super::{GeometryError, Primitive, Transform, Triangle};
 
@@ -107,30 +108,27 @@ pub fn mesh_triangles_with_uvs(
     let world_normals: Option<Vec<Vec3>> =
         normals.map(|ns| ns.iter().map(|&n| xf.normal(n)).collect());
 
-    let mut prims = Vec::with_capacity(indices.len() / 3);
-    for (triangle, face) in indices.chunks_exact(3).enumerate() {
-        let mut idx = [0usize; 3];
-        for (slot, &index) in idx.iter_mut().zip(face) {
-            *slot = index as usize;
-            if *slot >= positions.len() {
-                return Err(GeometryError::MeshIndexOutOfRange {
-                    triangle,
-                    index,
-                    vertex_count: positions.len(),
-                });
-            }
-        }
+    if let Some(k) = indices.iter().position(|&i| i as usize >= positions.len()) {
+        return Err(GeometryError::MeshIndexOutOfRange {
+            triangle: k / 3,
+            index: indices[k],
+            vertex_count: positions.len(),
+        });
+    }
+    // Faces that span no area are skipped; the faces are independent, so
+    // a big mesh makes its triangles on every thread (in order)
+    let triangle = |face: &[u32]| -> Option<Primitive> {
+        let idx = [0, 1, 2].map(|k| face[k] as usize);
         let p = idx.map(|i| world[i]);
         let n = world_normals.as_ref().map(|ns| idx.map(|i| ns[i]));
-        // Skip faces that span no area
-        if let Ok(tri) = Triangle::from_world(p, n) {
-            prims.push(Primitive::Triangle(match uvs {
-                Some(ts) => tri.with_uvs(idx.map(|i| ts[i])),
-                None => tri,
-            }));
-        }
-    }
-    Ok(prims)
+        let tri = Triangle::from_world(p, n).ok()?;
+        Some(Primitive::Triangle(match uvs {
+            Some(ts) => tri.with_uvs(idx.map(|i| ts[i])),
+            None => tri,
+        }))
+    };
+    let prims: Vec<Option<Primitive>> = indices.par_chunks_exact(3).map(triangle).collect();
+    Ok(prims.into_iter().flatten().collect())
 }
 
 #[cfg(test)]

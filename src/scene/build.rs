@@ -92,24 +92,24 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         materials.push(m);
     }
 
-    let mut prims: Vec<Primitive> = Vec::new();
-    let mut surfaces: Vec<Surface> = Vec::new();
     let mut lights = Vec::with_capacity(file.lights.len());
-    let mut light_primitives = Vec::with_capacity(file.lights.len());
+    // A sphere light is also a surface that rays can hit; those surfaces go
+    // after the objects' (so that the first object's primitives, often a
+    // big mesh, are moved into the list rather than copied)
+    let mut light_spheres = Vec::new();
     for (i, def) in file.lights.iter().enumerate() {
         let path = root.key("lights").index(i);
         let light = light(def, ctx, &path)?;
-        light_primitives.push(matches!(light, Light::Sphere { .. }).then_some(prims.len() as u32));
         if let Light::Sphere { center, radius, .. } = &light {
-            // A sphere light is also a surface that rays can hit.
             let sphere = geometry::Sphere::new(*center, *radius, &Transform::IDENTITY)
                 .map_err(|e| BuildError::new(&path.key("radius"), e.to_string()))?;
-            prims.push(sphere.without_uv().into());
-            surfaces.push(Surface::Emitter(lights.len() as u32));
+            light_spheres.push((lights.len(), Primitive::from(sphere.without_uv())));
         }
         lights.push(light);
     }
 
+    let mut prims: Vec<Primitive> = Vec::new();
+    let mut surfaces: Vec<Surface> = Vec::new();
     let shapes = named_shapes(file, ctx, &root.key("shapes"))?;
     let mut object_frames = Vec::with_capacity(file.objects.len());
     for (i, obj) in file.objects.iter().enumerate() {
@@ -152,8 +152,18 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             object: i as u32,
         };
         surfaces.extend(std::iter::repeat_n(surface, shape_prims.len()));
-        prims.extend(shape_prims);
+        if prims.is_empty() {
+            prims = shape_prims;
+        } else {
+            prims.extend(shape_prims);
+        }
         object_frames.push(xf);
+    }
+    let mut light_primitives = vec![None; lights.len()];
+    for (k, sphere) in light_spheres {
+        light_primitives[k] = Some(prims.len() as u32);
+        prims.push(sphere);
+        surfaces.push(Surface::Emitter(k as u32));
     }
 
     let accel_start = std::time::Instant::now();
