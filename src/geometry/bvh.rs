@@ -202,8 +202,8 @@ impl Accel {
     /// [`Accel::new`] with SAH splits in the top `sah_levels` levels only.
     fn with_sah_levels(prims: Vec<Primitive>, sah_levels: usize) -> Accel {
         let (mut items, unbounded, bounds) = build_items(&prims);
-        let (nodes, slots) = if items.is_empty() {
-            (Vec::new(), Vec::new())
+        let (nodes, slots, depth) = if items.is_empty() {
+            (Vec::new(), Vec::new(), 0)
         } else {
             let tree = build::build(&mut items, sah_levels);
             drop(items);
@@ -215,13 +215,10 @@ impl Accel {
                 index,
             };
             let slots = tree.order.par_iter().map(slot).collect();
-            (collapse(&tree.nodes), slots)
+            let (nodes, depth) = collapse(&tree.nodes);
+            (nodes, slots, depth)
         };
-        let stack_need = if nodes.is_empty() {
-            0
-        } else {
-            3 * depth4(&nodes, 0) + 1
-        };
+        let stack_need = 3 * depth + 1;
         Accel {
             prims,
             nodes,
@@ -412,18 +409,9 @@ impl Accel {
     }
 }
 
-/// The depth of the 4-wide subtree at `node` (1 for a node of leaves).
-fn depth4(nodes: &[Node4], node: usize) -> usize {
-    let below = (0..4)
-        .filter(|&i| nodes[node].count[i] == INTERIOR)
-        .map(|i| depth4(nodes, nodes[node].child[i] as usize))
-        .max();
-    1 + below.unwrap_or(0)
-}
-
 /// Collapses the binary tree `binary` (node 0 its root) into a 4-wide one,
-/// depth-first.
-fn collapse(binary: &[Node]) -> Vec<Node4> {
+/// depth-first; returns it and its depth (1 for a single node of leaves).
+fn collapse(binary: &[Node]) -> (Vec<Node4>, usize) {
     let mut nodes = Vec::with_capacity(binary.len() / 2 + 1);
     let root = &binary[0];
     if root.count > 0 {
@@ -431,10 +419,11 @@ fn collapse(binary: &[Node]) -> Vec<Node4> {
         let mut node = empty_node4();
         set_child(&mut node, 0, root, root.offset, root.count as u32);
         nodes.push(node);
+        (nodes, 1)
     } else {
-        collapse_into(binary, 0, &mut nodes);
+        let (_, depth) = collapse_into(binary, 0, &mut nodes);
+        (nodes, depth)
     }
-    nodes
 }
 
 /// A node with four unused slots.
@@ -457,8 +446,8 @@ fn set_child(node: &mut Node4, slot: usize, of: &Node, child: u32, count: u32) {
 }
 
 /// Appends the 4-wide node for the binary interior node `at`, then its
-/// subtrees; returns its index.
-fn collapse_into(binary: &[Node], at: usize, nodes: &mut Vec<Node4>) -> u32 {
+/// subtrees; returns its index and the depth of its subtree.
+fn collapse_into(binary: &[Node], at: usize, nodes: &mut Vec<Node4>) -> (u32, usize) {
     let children_of = |i: usize| [i + 1, binary[i].offset as usize];
     // Open the interior child of largest surface area until there are four
     let mut kids = [0usize; 4];
@@ -481,16 +470,19 @@ fn collapse_into(binary: &[Node], at: usize, nodes: &mut Vec<Node4>) -> u32 {
     let kids = &kids[..len];
     let here = nodes.len();
     nodes.push(empty_node4());
+    let mut depth = 1;
     for (slot, &k) in kids.iter().enumerate() {
         let n = &binary[k];
         let (child, count) = if n.count > 0 {
             (n.offset, n.count as u32)
         } else {
-            (collapse_into(binary, k, nodes), INTERIOR)
+            let (child, below) = collapse_into(binary, k, nodes);
+            depth = depth.max(1 + below);
+            (child, INTERIOR)
         };
         set_child(&mut nodes[here], slot, n, child, count);
     }
-    here as u32
+    (here as u32, depth)
 }
 
 #[cfg(test)]
@@ -792,6 +784,16 @@ mod tests {
             "{} 4-wide nodes for {binary_interior} binary ones",
             accel.nodes.len()
         );
+        // The depth the collapse reports is the tree's
+        fn depth4(nodes: &[Node4], node: usize) -> usize {
+            let n = &nodes[node];
+            1 + (0..4)
+                .filter(|&i| n.count[i] == INTERIOR)
+                .map(|i| depth4(nodes, n.child[i] as usize))
+                .max()
+                .unwrap_or(0)
+        }
+        assert_eq!(accel.stack_need, 3 * depth4(&accel.nodes, 0) + 1);
         assert!(accel.stack_need <= SHORT_STACK_SIZE);
         // A single primitive: one node with one leaf
         let one = Accel::new(vec![tiny_box(Vec3::ONE)]);
