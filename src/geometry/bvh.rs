@@ -841,6 +841,45 @@ mod tests {
     }
 
     #[test]
+    fn a_skipped_primitive_does_not_block_whether_triangle_or_sphere() {
+        // A triangle and a sphere on the line from the origin along +z: each
+        // blocks the shadow ray unless it is the one skipped
+        let id = Transform::IDENTITY;
+        let tri = Triangle::new(
+            [
+                Vec3::new(-1.0, -1.0, 2.0),
+                Vec3::new(1.0, -1.0, 2.0),
+                Vec3::new(0.0, 1.0, 2.0),
+            ],
+            None,
+            &id,
+        )
+        .unwrap();
+        let ball = Sphere::new(Vec3::new(0.0, 0.0, 5.0), 0.5, &id).unwrap();
+        let ray = Ray::new(Vec3::ZERO, Vec3::Z);
+        let accel = Accel::new(vec![tri.clone().into(), ball.into()]);
+        assert!(accel.occluded_except(&ray, 0.0, 10.0, None));
+        assert!(accel.occluded_except(&ray, 0.0, 10.0, Some(0)));
+        assert!(accel.occluded_except(&ray, 0.0, 10.0, Some(1)));
+        let only_triangle = Accel::new(vec![tri.into()]);
+        assert!(!only_triangle.occluded_except(&ray, 0.0, 10.0, Some(0)));
+        assert!(!only_triangle.occluded_except(&ray, 0.0, 1.5, None));
+        // The closest hit is the triangle, at t = 2, made from its slot
+        let hit = accel.intersect(&ray, 0.0, f32::INFINITY).unwrap();
+        assert_eq!((hit.prim, hit.t), (0, 2.0));
+        assert_eq!(
+            hit,
+            Hit {
+                prim: 0,
+                ..accel
+                    .primitive(0)
+                    .intersect(&ray, 0.0, f32::INFINITY)
+                    .unwrap()
+            }
+        );
+    }
+
+    #[test]
     fn bounds_empty_scene_and_planes_only() {
         let empty = Accel::new(Vec::new());
         assert!(empty.bounds().is_empty());
