@@ -25,8 +25,12 @@ use build::{BuildItem, SAH_MAX_DEPTH};
 use glam::{Vec3, Vec4};
 use rayon::prelude::*;
 
-use super::bounds::SLAB_EXIT_WIDEN;
 use super::{watertight, Aabb, Hit, Primitive, Ray, WatertightRay};
+
+/// `1 + 2·γ(3)`, the factor by which the slab test widens its exit distance so
+/// that rounding never rejects a box the ray touches (pbrt-v4 §6.8.2, with
+/// `γ(n) = n·u / (1 − n·u)` and `u = 2⁻²⁴` the unit roundoff of `f32`).
+const SLAB_EXIT_WIDEN: f32 = 1.0 + 2.0 * (3.0 * 5.960_464_5e-8) / (1.0 - 3.0 * 5.960_464_5e-8);
 
 /// Largest number of primitives in a leaf.
 const MAX_LEAF_PRIMS: usize = 4;
@@ -61,8 +65,6 @@ struct Node {
     offset: u32,
     /// Number of primitives; 0 marks an interior node.
     count: u16,
-    /// Split axis of an interior node (0 = x, 1 = y, 2 = z).
-    axis: u8,
 }
 
 /// [`Node4::count`] of a child that is itself a node.
@@ -171,23 +173,19 @@ pub struct Accel {
     stack_need: usize,
 }
 
-/// The build's input for `prims`: an item per bounded primitive, the indices
-/// of the unbounded ones, and the bounds of the bounded ones.
-fn build_items(prims: &[Primitive]) -> (Vec<BuildItem>, Vec<u32>, Aabb) {
+/// The build's input for `prims`: an item per bounded primitive, and the
+/// indices of the unbounded ones.
+fn build_items(prims: &[Primitive]) -> (Vec<BuildItem>, Vec<u32>) {
     let mut items = Vec::with_capacity(prims.len());
     let mut unbounded = Vec::new();
-    let mut bounds = Aabb::EMPTY;
     for (i, prim) in prims.iter().enumerate() {
         let index = i as u32;
         match prim.bounds() {
-            Some(b) => {
-                bounds = bounds.union(&b);
-                items.push(BuildItem::new(index, &b));
-            }
+            Some(b) => items.push(BuildItem::new(index, &b)),
             None => unbounded.push(index),
         }
     }
-    (items, unbounded, bounds)
+    (items, unbounded)
 }
 
 impl Accel {
@@ -201,9 +199,9 @@ impl Accel {
 
     /// [`Accel::new`] with SAH splits in the top `sah_levels` levels only.
     fn with_sah_levels(prims: Vec<Primitive>, sah_levels: usize) -> Accel {
-        let (mut items, unbounded, bounds) = build_items(&prims);
-        let (nodes, slots, depth) = if items.is_empty() {
-            (Vec::new(), Vec::new(), 0)
+        let (mut items, unbounded) = build_items(&prims);
+        let (nodes, slots, depth, bounds) = if items.is_empty() {
+            (Vec::new(), Vec::new(), 0, Aabb::EMPTY)
         } else {
             let tree = build::build(&mut items, sah_levels);
             drop(items);
@@ -216,7 +214,8 @@ impl Accel {
             };
             let slots = tree.order.par_iter().map(slot).collect();
             let (nodes, depth) = collapse(&tree.nodes);
-            (nodes, slots, depth)
+            // The binary root's box is the bounded primitives' bounds
+            (nodes, slots, depth, tree.nodes[0].bounds)
         };
         let stack_need = 3 * depth + 1;
         Accel {
@@ -801,19 +800,63 @@ mod tests {
         assert_eq!(one.nodes[0].count, [1, 0, 0, 0]);
     }
 
+    /// A node whose only child, in slot 2, is the box `b`.
+    fn node_of(b: Aabb) -> Node4 {
+        let mut node = empty_node4();
+        let leaf = Node {
+            bounds: b,
+            offset: 0,
+            count: 1,
+        };
+        set_child(&mut node, 2, &leaf, 0, 1);
+        node
+    }
+
+    /// Whether the ray from `o` along `d` meets the box `b` in `[t_min, t_max]`.
+    fn meets(b: Aabb, o: Vec3, d: Vec3, t_min: f32, t_max: f32) -> bool {
+        let (_, mask) = node_of(b).slab(&SlabRay::new(&Ray::new(o, d)), t_min, t_max);
+        mask == 0b100
+    }
+
+    #[test]
+    fn slab_hits_and_misses() {
+        let b = Aabb::new(Vec3::ZERO, Vec3::ONE);
+        let o = Vec3::new(0.5, 0.5, -1.0);
+        let d = Vec3::Z;
+        assert!(meets(b, o, d, 0.0, f32::INFINITY));
+        // The box is beyond t_max
+        assert!(!meets(b, o, d, 0.0, 0.5));
+        // Pointing away
+        assert!(!meets(b, o, -d, 0.0, f32::INFINITY));
+        // Offset sideways
+        assert!(!meets(b, Vec3::new(1.5, 0.5, -1.0), d, 0.0, f32::INFINITY));
+        // Origin inside
+        assert!(meets(
+            b,
+            Vec3::splat(0.5),
+            Vec3::new(1.0, 2.0, 3.0),
+            0.0,
+            1e-3
+        ));
+        // A flat box (zero thickness in y), hit head-on
+        let flat = Aabb::new(Vec3::new(-1.0, 0.0, -1.0), Vec3::new(1.0, 0.0, 1.0));
+        assert!(meets(flat, Vec3::Y, -Vec3::Y, 0.0, 10.0));
+        // dir.x = 0 and origin.x = min.x gives 0·∞ = NaN on that axis
+        assert!(meets(
+            b,
+            Vec3::new(0.0, 0.5, -1.0),
+            Vec3::Z,
+            0.0,
+            f32::INFINITY
+        ));
+    }
+
     #[test]
     fn a_ray_in_the_plane_of_a_box_face_meets_the_box() {
         // Direction component 0 and origin on the slab's plane: the product
         // (bound − origin) · ∞ is NaN there, which must not narrow the
         // interval (for either face, and either sign of zero)
-        let mut node = empty_node4();
-        let unit = Node {
-            bounds: Aabb::new(Vec3::ZERO, Vec3::ONE),
-            offset: 0,
-            count: 1,
-            axis: 0,
-        };
-        set_child(&mut node, 2, &unit, 0, 1);
+        let node = node_of(Aabb::new(Vec3::ZERO, Vec3::ONE));
         for y in [0.0, 1.0] {
             for dy in [0.0f32, -0.0] {
                 let ray = Ray::new(Vec3::new(-1.0, y, 0.5), Vec3::new(1.0, dy, 0.0));

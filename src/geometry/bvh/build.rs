@@ -114,11 +114,13 @@ struct Extent {
 }
 
 impl Extent {
+    const EMPTY: Extent = Extent {
+        bounds: Box4::EMPTY,
+        centroids: Box4::EMPTY,
+    };
+
     fn of(items: &[BuildItem]) -> Extent {
-        let mut e = Extent {
-            bounds: Box4::EMPTY,
-            centroids: Box4::EMPTY,
-        };
+        let mut e = Extent::EMPTY;
         for it in items {
             e.add(it);
         }
@@ -139,10 +141,8 @@ impl Extent {
     }
 }
 
-/// How a node splits: the axis, the count of the left part, and both parts'
-/// extents.
+/// How a node splits: the count of the left part, and both parts' extents.
 struct Split {
-    axis: u8,
     mid: usize,
     left: Extent,
     right: Extent,
@@ -230,7 +230,6 @@ fn build_parallel(items: &mut [BuildItem], extent: &Extent, sah_levels: usize) -
             bounds: extent.bounds.aabb(),
             offset: 0,
             count: 0,
-            axis: split.axis,
         },
         children: Box::new([l, r]),
     }
@@ -251,7 +250,6 @@ fn build_into(
             bounds,
             offset: order.len() as u32,
             count: items.len() as u16,
-            axis: 0,
         });
         order.extend(items.iter().map(|it| it.index()));
         return;
@@ -261,7 +259,6 @@ fn build_into(
         bounds,
         offset: 0,
         count: 0,
-        axis: split.axis,
     });
     let (left, right) = items.split_at_mut(split.mid);
     let below = sah_levels.saturating_sub(1);
@@ -270,15 +267,9 @@ fn build_into(
     build_into(right, &split.right, below, nodes, order);
 }
 
-/// The axis (0 = x, 1 = y, 2 = z) along which `b` is longest.
-fn longest_axis(b: &Box4) -> usize {
-    b.aabb().longest_axis()
-}
-
 /// A split at `mid` of items already in order, the parts' extents measured.
-fn split_at(items: &[BuildItem], axis: usize, mid: usize) -> Split {
+fn split_at(items: &[BuildItem], mid: usize) -> Split {
     Split {
-        axis: axis as u8,
         mid,
         left: Extent::of(&items[..mid]),
         right: Extent::of(&items[mid..]),
@@ -293,7 +284,7 @@ fn split(items: &mut [BuildItem], extent: &Extent, sah_levels: usize) -> Option<
     if n == 1 {
         return None;
     }
-    let axis = longest_axis(&extent.centroids);
+    let axis = extent.centroids.aabb().longest_axis();
     if sah_levels == 0 {
         if n <= MAX_LEAF_PRIMS {
             return None;
@@ -301,7 +292,7 @@ fn split(items: &mut [BuildItem], extent: &Extent, sah_levels: usize) -> Option<
         items.select_nth_unstable_by(n / 2, |a, b| {
             a.centroid2()[axis].total_cmp(&b.centroid2()[axis])
         });
-        return Some(split_at(items, axis, n / 2));
+        return Some(split_at(items, n / 2));
     }
     let lo = extent.centroids.lo[axis];
     let span = extent.centroids.hi[axis] - lo;
@@ -310,7 +301,7 @@ fn split(items: &mut [BuildItem], extent: &Extent, sah_levels: usize) -> Option<
         if n <= MAX_LEAF_PRIMS {
             return None;
         }
-        return Some(split_at(items, axis, n / 2));
+        return Some(split_at(items, n / 2));
     }
     // A multiplication per item, not a division (the binning is most of a
     // big mesh's build time)
@@ -318,10 +309,7 @@ fn split(items: &mut [BuildItem], extent: &Extent, sah_levels: usize) -> Option<
     let bucket =
         |it: &BuildItem| (((it.centroid2()[axis] - lo) * scale) as usize).min(SAH_BINS - 1);
     let mut counts = [0usize; SAH_BINS];
-    let mut bins = [Extent {
-        bounds: Box4::EMPTY,
-        centroids: Box4::EMPTY,
-    }; SAH_BINS];
+    let mut bins = [Extent::EMPTY; SAH_BINS];
     for it in items.iter() {
         let b = bucket(it);
         counts[b] += 1;
@@ -358,21 +346,14 @@ fn split(items: &mut [BuildItem], extent: &Extent, sah_levels: usize) -> Option<
     }
     if !best_cost.is_finite() {
         // Every centroid in one bucket (rounding at the edge): halve by count
-        return Some(split_at(items, axis, n / 2));
+        return Some(split_at(items, n / 2));
     }
     let mid = partition(items, |it| bucket(it) <= best);
-    let left = bins[..=best]
-        .iter()
-        .skip(1)
-        .fold(bins[0], |a, b| a.union(b));
-    let right = bins[best + 2..]
-        .iter()
-        .fold(bins[best + 1], |a, b| a.union(b));
+    let merged = |bins: &[Extent]| bins.iter().fold(Extent::EMPTY, |a, b| a.union(b));
     Some(Split {
-        axis: axis as u8,
         mid,
-        left,
-        right,
+        left: merged(&bins[..=best]),
+        right: merged(&bins[best + 1..]),
     })
 }
 
