@@ -140,43 +140,52 @@ fn lossless_glass_in_a_furnace_vanishes_with_and_without_dispersion() {
     }
 }
 
-#[test]
-fn a_sphere_light_gives_its_closed_form_irradiance() {
-    // A Lambertian floor (ρ = 0.5) under a sphere light of radiance 1 and
-    // radius 0.5 centred 2 m above the origin, black background, depth 2
-    // (direct light only). A sphere wholly above the horizon gives the
-    // irradiance E = π L (r/d)² cos θ at distance d and zenith angle θ of its
-    // centre, so each pixel's radiance is ρ L (r/d)² cos θ (Lambert;
-    // pbrt-v4 §4.3). Light sampling and the lobe samples that hit the light
-    // are combined by MIS, so both strategies are tested.
-    let scene = common::scene(
+/// A Lambertian floor (ρ = 0.5) at y = 0 under sphere lights (centre,
+/// radius, radiance) and a uniform sky of radiance `sky`, rendered at depth
+/// 2 (direct light only) with the `[render.path]` table `path`; returns the
+/// rendered and the closed-form sums of ȳ over the pixels that see the floor.
+///
+/// A sphere wholly above the horizon fills the solid angle of a cap whose
+/// projected solid angle is π (r/d)² cos θ at distance d and zenith angle θ
+/// of its centre, so with the sky behind it the irradiance is
+/// E = π L_sky + Σ π (L − L_sky)(r/d)² cos θ and the floor's radiance
+/// ρ E / π (Lambert; pbrt-v4 §4.3). Light sampling and the lobe samples that
+/// hit a light or escape are combined by MIS, so both strategies are tested.
+fn lit_floor(lights: &[([f32; 3], f32, f32)], sky: f32, path: &str, spp: u32) -> (f64, f64) {
+    let lights_toml: String = lights
+        .iter()
+        .map(|(c, r, l)| {
+            format!(
+                "[[lights]]\ntype = \"sphere\"\ncenter = [{}, {}, {}]\nradius = {r}\nspectrum = {l}\n",
+                c[0], c[1], c[2]
+            )
+        })
+        .collect();
+    let scene = common::scene(&format!(
         r#"
         [render]
         width = 32
         height = 24
-        spp = 64
+        spp = {spp}
         max_depth = 2
         integrator = "path"
+        path = {path}
         [camera]
         type = "perspective"
         position = [3, 1.2, 0]
         look_at = [0, 0, 0]
         fov_deg = 30
         [background]
-        spectrum = 0.0
+        spectrum = {sky}
         [materials.floor]
         type = "diffuse"
         reflectance = 0.5
-        [[lights]]
-        type = "sphere"
-        center = [0, 2, 0]
-        radius = 0.5
-        spectrum = 1.0
+        {lights_toml}
         [[objects]]
-        shape = { type = "plane", point = [0, 0, 0], normal = [0, 1, 0] }
+        shape = {{ type = "plane", point = [0, 0, 0], normal = [0, 1, 0] }}
         material = "floor"
         "#,
-    );
+    ));
     let (film, _) = render(&scene, &|_| {}).unwrap();
     let xyz = film.to_xyz();
     let (w, h) = (scene.settings.width, scene.settings.height);
@@ -193,16 +202,110 @@ fn a_sphere_light_gives_its_closed_form_irradiance() {
             // radiance varies slowly across a pixel
             let t = -r.origin.y / r.dir.y;
             let p = r.origin + t * r.dir;
-            let to_c = Vec3::new(0.0, 2.0, 0.0) - p;
-            let d2 = to_c.length_squared() as f64;
-            let cos = (to_c.y as f64) / d2.sqrt();
-            want += 0.5 * 0.25 / d2 * cos;
+            let mut e = sky as f64;
+            for (c, radius, l) in lights {
+                let to_c = Vec3::from_array(*c) - p;
+                let d2 = to_c.length_squared() as f64;
+                let cos = (to_c.y as f64) / d2.sqrt();
+                e += (*l - sky) as f64 * (*radius as f64).powi(2) / d2 * cos;
+            }
+            want += 0.5 * e;
             got += xyz[(y * w + x) as usize].y;
         }
     }
-    // Over ~600 floor pixels × 64 samples the sum's standard error is well
-    // under 0.5 %; the pixel-centre approximation adds < 0.1 %
-    assert!((got / want - 1.0).abs() < 0.01, "{got} against {want}");
+    (got, want)
+}
+
+#[test]
+fn a_sphere_light_gives_its_closed_form_irradiance() {
+    // A sphere light of radiance 1 and radius 0.5 centred 2 m above the
+    // origin, black sky. Over ~600 floor pixels × 64 samples the sum's
+    // standard error is well under 0.5 %; the pixel-centre approximation
+    // adds < 0.1 %. With a black sky the light is the only emitter, so the
+    // uniform light sampler must give the same estimate.
+    for path in ["{}", "{ light_sampler = \"uniform\" }"] {
+        let (got, want) = lit_floor(&[([0.0, 2.0, 0.0], 0.5, 1.0)], 0.0, path, 64);
+        assert!(
+            (got / want - 1.0).abs() < 0.01,
+            "{path}: {got} against {want}"
+        );
+    }
+}
+
+#[test]
+fn two_sphere_lights_and_a_sky_give_their_closed_form_with_either_light_sampler() {
+    // Three emitters: next-event estimation either samples all of them at
+    // every vertex or picks one with probability 1/3 and divides by it
+    // (Mitsuba 3's choice), its MIS weight against the lobe samples taking
+    // the 1/3 into its density. Both must give the closed form. The lights
+    // are large, so that the lobe samples find them often and a density
+    // without the 1/3 biases the estimate (by −4 % for the lights' and −9 %
+    // for the sky's, measured); their discs never overlap as seen from the
+    // floor in view. Measured over 8 seeds at 256 spp: the pixel-centre
+    // approximation reads 0.15 % low, and the uniform sampler's sum scatters
+    // by 0.1 % (rms) about it; the worst of the 16 was 0.36 % off.
+    let lights = [([0.0, 2.0, 0.0], 0.8, 1.0), ([1.5, 1.8, -1.0], 0.5, 2.0)];
+    for path in [
+        "{ light_sampler = \"all\" }",
+        "{ light_sampler = \"uniform\" }",
+    ] {
+        let (got, want) = lit_floor(&lights, 0.1, path, 256);
+        assert!(
+            (got / want - 1.0).abs() < 0.01,
+            "{path}: {got} against {want}"
+        );
+    }
+}
+
+#[test]
+fn russian_roulette_from_the_first_vertex_leaves_the_furnace_white() {
+    // Roulette from the first surface vertex on (rr_depth = 1) divides every
+    // surviving path by its survival probability, so the albedo-1 sphere
+    // still vanishes into the background; with the uniform light sampler
+    // the background is the only emitter. The same standard error as the
+    // furnace above.
+    let scene = furnace(
+        "[materials.white]\ntype = \"diffuse\"\nreflectance = 1.0",
+        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"white\"",
+        64,
+    );
+    let mut scene = scene;
+    scene.settings.path.rr_depth = 1;
+    scene.settings.path.light_sampler = newton::scene::LightSampler::Uniform;
+    let (mean, _) = stats(&scene);
+    assert!(
+        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
+        "{mean}"
+    );
+}
+
+#[test]
+fn bad_path_settings_name_the_key_and_the_choices() {
+    let parse = |path: &str| {
+        newton::scene::parse_scene(
+            &format!(
+                "[render]\nintegrator = \"path\"\n[render.path]\n{path}\n[camera]\ntype = \"perspective\"\nposition = [0, 0, 5]\nlook_at = [0, 0, 0]\nfov_deg = 30\n"
+            ),
+            "s.toml",
+            std::path::Path::new("."),
+        )
+        .err()
+        .map(|e| e.to_string())
+    };
+    let e = parse("light_sampler = \"power\"").unwrap();
+    assert!(
+        e.contains("s.toml:4:")
+            && e.contains("light_sampler")
+            && e.contains("`all`")
+            && e.contains("`uniform`"),
+        "{e}"
+    );
+    let e = parse("rr_depth = 0").unwrap();
+    assert!(
+        e.contains("render.path.rr_depth") && e.contains("from 1 to 1024"),
+        "{e}"
+    );
+    assert!(parse("rr_depth = 5\nlight_sampler = \"uniform\"").is_none());
 }
 
 #[test]

@@ -27,6 +27,12 @@ be said to make them the same:
   squares in the same places, and a 20 km one 1 mm below it out to the
   horizon (its edge is 0.007° below it, less than a pixel); see `floor`.
 - Depth: both count path segments (`max_depth` 1 sees only emitters).
+- The path tracer: newton's `[render.path]` is set to Mitsuba's algorithm,
+  one shadow ray per vertex to an emitter (the lamp or the sky) chosen
+  uniformly, and Russian roulette from the fifth surface vertex on
+  (`rr_depth = 5` in both), so that equal spp means equal work per sample
+  of the same estimator. newton's default sends a shadow ray to every
+  emitter, which costs more per sample and gives less noise.
 - The Whitted scenes: newton's Whitted tree with point lights against
   Mitsuba's path tracer. They compute the same image where every path
   Mitsuba can find is one the tree traces: a point light is a delta, so
@@ -107,6 +113,9 @@ class Scene:
     whitted: bool = False
 
 
+# Russian roulette from the fifth surface vertex on: Mitsuba's default,
+# set in both renderers
+RR_DEPTH = 5
 CAMERA = dict(position=[0.0, 1.2, 4.5], look_at=[0.0, 0.6, 0.0], fov_deg=40.0)
 LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
 POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
@@ -159,6 +168,8 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int) -> str:
     if sc.whitted:
         out += ["[render.whitted]", 'shadows = "opaque"', "min_throughput = 0.0",
                 "termination = 0.0"]
+    else:
+        out += ["[render.path]", f'light_sampler = "uniform"\nrr_depth = {RR_DEPTH}']
     out += [
         "[camera]", 'type = "perspective"', f"position = {c['position']}",
         f"look_at = {c['look_at']}", f"fov_deg = {c['fov_deg']}",
@@ -240,7 +251,7 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int) -> dict:
     }
     d = {
         "type": "scene",
-        "integrator": {"type": "path", "max_depth": sc.mitsuba_depth},
+        "integrator": {"type": "path", "max_depth": sc.mitsuba_depth, "rr_depth": RR_DEPTH},
         "sensor": {
             "type": "perspective",
             "fov": c["fov_deg"],

@@ -8,11 +8,16 @@
 //!   light sampling that could have found the same direction (Veach 1997,
 //!   the power heuristic with β = 2); after a delta event (mirror,
 //!   refraction) the weight is 1;
-//! - **next-event estimation** on the material's non-delta lobes: one
-//!   shadow ray to every light (point, spot, beam and directional lights are
-//!   deltas, weight 1; sphere lights are sampled over the cone they subtend)
-//!   and one to the background, sampled uniformly over the sphere, both
-//!   MIS-weighted against the lobes' pdf;
+//! - **next-event estimation** on the material's non-delta lobes, to the
+//!   emitters (the lights but the ambient ones, and the background unless
+//!   it is black): with `[render.path] light_sampler = "all"` one shadow
+//!   ray to each of them, with `"uniform"` one to an emitter chosen with
+//!   probability 1/n, its estimate divided by that (Mitsuba 3's `path`,
+//!   pbrt-v4's `UniformLightSampler`). Point, spot, beam and directional
+//!   lights are deltas, weight 1; sphere lights are sampled over the cone
+//!   they subtend and the background uniformly over the sphere, both
+//!   MIS-weighted against the lobes' pdf, with the choice's probability in
+//!   the light's density on both sides of the heuristic;
 //! - **continuation**: a lobe (drawn from the material's lobe pdf), the
 //!   mirror ray or the refracted ray, chosen in proportion to the lobes'
 //!   weight and the mean Fresnel (or thin-film) R and T, the throughput
@@ -20,30 +25,29 @@
 //!   over the path's wavelengths keeps the hero only (pbrt-v4's
 //!   `TerminateSecondary`); Beer–Lambert absorbs along every segment.
 //! - **termination**: at `max_depth` segments (as Mitsuba's `max_depth`
-//!   counts them: 1 sees only emitters) or by Russian roulette after three
-//!   bounces, with survival probability max β (at most 0.95).
+//!   counts them: 1 sees only emitters) or by Russian roulette from the
+//!   `rr_depth`-th surface vertex on (Mitsuba's `rr_depth`; newton's default
+//!   is 4, Mitsuba's 5), with survival probability max β (at most 0.95).
 //!
 //! Shadow rays stop at any surface: light through glass is found by paths
 //! (as in pbrt-v4 and Mitsuba 3). The ambient lights and the
 //! `[render.whitted]` scales and rules are the Whitted tree's and are not
 //! used.
 
-use super::media::{crossing, medium_sigma_a, Crossing, MediumStack};
+use super::media::{crossing, medium_sigma_a, Crossing, Medium, MediumStack};
 use super::whitted::{facing, shadow_reach, Sampler};
 use crate::geometry::sampling::uniform_sphere;
 use crate::geometry::{offset_origin, Ray};
+use crate::material::Material;
 use crate::optics::{beer_transmittance, reflect, refract};
-use crate::scene::{Scene, Surface};
+use crate::scene::{LightSampler, Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
-use glam::{Vec3, Vec4};
+use glam::{Vec2, Vec3, Vec4};
 use std::f32::consts::PI;
 
 /// The solid-angle density of the background's next-event estimation
 /// (uniform over the sphere).
 const BACKGROUND_PDF: f32 = 1.0 / (4.0 * PI);
-
-/// Russian roulette starts after this many bounces.
-const ROULETTE_DEPTH: u32 = 3;
 
 /// Veach's power heuristic (β = 2) for a sample of density `a` against a
 /// competing strategy of density `b`.
@@ -75,12 +79,19 @@ pub fn path_radiance(
     // delta event or for the camera ray), and where it left from
     let mut lobe_pdf: Option<f32> = None;
     let mut origin = ray.origin;
+    // The probability with which next-event estimation picks a given
+    // emitter: 1 when it samples them all, 1/n when it picks one of n
+    let n_emitters = scene.emitters.count();
+    let selection = match scene.settings.path.light_sampler {
+        LightSampler::All => 1.0,
+        LightSampler::Uniform => 1.0 / n_emitters.max(1) as f32,
+    };
     for depth in 1..=scene.settings.max_depth.max(1) {
         sampler.rays += 1;
         let Some(hit) = scene.accel.intersect(&ray, 0.0, f32::INFINITY) else {
             let sigma = medium_sigma_a(scene, media.top(), wl);
             let le = scene.background.eval(ray.dir, wl) * beer_transmittance(sigma, f32::INFINITY);
-            let w = lobe_pdf.map_or(1.0, |p| power_heuristic(p, BACKGROUND_PDF));
+            let w = lobe_pdf.map_or(1.0, |p| power_heuristic(p, BACKGROUND_PDF * selection));
             l += beta * le * w;
             break;
         };
@@ -89,7 +100,7 @@ pub fn path_radiance(
                 let light = &scene.lights[k as usize];
                 let sigma = medium_sigma_a(scene, media.top(), wl);
                 let w = match (lobe_pdf, light.pdf_li(origin)) {
-                    (Some(p), Some(q)) => power_heuristic(p, q),
+                    (Some(p), Some(q)) => power_heuristic(p, q * selection),
                     _ => 1.0,
                 };
                 l += beta * light.emitted(wl) * beer_transmittance(sigma, hit.t) * w;
@@ -148,54 +159,37 @@ pub fn path_radiance(
         let lobe_share = w_lobe / total;
         // Next-event estimation on the lobes
         if w_lobe > 0.0 {
-            for (k, light) in scene.lights.iter().enumerate() {
-                if light.is_ambient() {
-                    continue;
+            let vertex = Vertex {
+                mat,
+                p: hit.p,
+                uv: hit.uv,
+                wo,
+                n,
+                n_geom,
+                weights,
+                lobe_share,
+                medium: cross.before,
+            };
+            match scene.settings.path.light_sampler {
+                LightSampler::All => {
+                    for &k in &scene.emitters.lights {
+                        l += vertex.light(scene, k, 1.0, beta, wl, sampler);
+                    }
+                    if scene.emitters.background {
+                        l += vertex.background(scene, 1.0, beta, wl, sampler);
+                    }
                 }
-                let Some(s) = light.sample_li(hit.p, sampler.next_2d(), wl) else {
-                    continue;
-                };
-                if s.wi.dot(n_geom) <= 0.0 {
-                    continue;
+                LightSampler::Uniform if n_emitters > 0 => {
+                    // One emitter, chosen with probability `selection`: the
+                    // lights in order, then the background
+                    let u = sampler.next_1d() * n_emitters as f32;
+                    let i = (u as usize).min(n_emitters - 1);
+                    l += match scene.emitters.lights.get(i) {
+                        Some(&k) => vertex.light(scene, k, selection, beta, wl, sampler),
+                        None => vertex.background(scene, selection, beta, wl, sampler),
+                    };
                 }
-                let (f_d, f_s) = mat.direct(wo, s.wi, n, hit.uv, wl);
-                let f = f_d + f_s;
-                if f.is_black()
-                    || !unoccluded(
-                        scene,
-                        hit.p,
-                        n_geom,
-                        s.wi,
-                        s.distance,
-                        Some(k as u32),
-                        sampler,
-                    )
-                {
-                    continue;
-                }
-                let w = s.pdf.map_or(1.0, |q| {
-                    power_heuristic(q, lobe_share * mat.lobe_pdf(wo, s.wi, n, weights))
-                });
-                l += beta * f * s.li * (s.wi.dot(n) * w);
-            }
-            // The background, as a light at infinity
-            let wi = uniform_sphere(sampler.next_2d());
-            if wi.dot(n_geom) > 0.0 {
-                let (f_d, f_s) = mat.direct(wo, wi, n, hit.uv, wl);
-                let f = f_d + f_s;
-                if !f.is_black()
-                    && unoccluded(scene, hit.p, n_geom, wi, f32::INFINITY, None, sampler)
-                {
-                    // Through the medium the ray arrived in, to infinity
-                    let sigma = medium_sigma_a(scene, cross.before, wl);
-                    let le =
-                        scene.background.eval(wi, wl) * beer_transmittance(sigma, f32::INFINITY);
-                    let w = power_heuristic(
-                        BACKGROUND_PDF,
-                        lobe_share * mat.lobe_pdf(wo, wi, n, weights),
-                    );
-                    l += beta * f * le * (wi.dot(n) * w / BACKGROUND_PDF);
-                }
+                LightSampler::Uniform => {}
             }
         }
         // Continue along one of them
@@ -227,7 +221,7 @@ pub fn path_radiance(
             break;
         }
         // Russian roulette
-        if depth > ROULETTE_DEPTH {
+        if depth >= scene.settings.path.rr_depth {
             let q = beta.max_value().min(0.95);
             if sampler.next_1d() >= q {
                 break;
@@ -238,6 +232,101 @@ pub fn path_radiance(
         ray = Ray::new(offset_origin(hit.p, n_geom, dir, eps), dir);
     }
     l
+}
+
+/// A path vertex as next-event estimation sees it: the surface, the
+/// directions, and what the lobe sampling's density there needs.
+struct Vertex<'a> {
+    mat: &'a Material,
+    p: Vec3,
+    uv: Vec2,
+    /// Towards where the path came from.
+    wo: Vec3,
+    /// Shading and geometric normals, on the side of `wo`.
+    n: Vec3,
+    n_geom: Vec3,
+    weights: (f32, f32),
+    /// The probability that the path continues through the lobes.
+    lobe_share: f32,
+    /// The medium the path arrived in, which the shadow rays cross.
+    medium: Option<Medium>,
+}
+
+impl Vertex<'_> {
+    /// The light `k`'s contribution through the lobes to a path of
+    /// throughput `beta`, sampled with probability `selection` among the
+    /// emitters: one shadow ray, MIS-weighted against the lobes.
+    fn light(
+        &self,
+        scene: &Scene,
+        k: u32,
+        selection: f32,
+        beta: SampledSpectrum,
+        wl: &SampledWavelengths,
+        sampler: &mut Sampler,
+    ) -> SampledSpectrum {
+        let light = &scene.lights[k as usize];
+        let Some(s) = light.sample_li(self.p, sampler.next_2d(), wl) else {
+            return SampledSpectrum::ZERO;
+        };
+        if s.wi.dot(self.n_geom) <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let (f_d, f_s) = self.mat.direct(self.wo, s.wi, self.n, self.uv, wl);
+        let f = f_d + f_s;
+        if f.is_black()
+            || !unoccluded(
+                scene,
+                self.p,
+                self.n_geom,
+                s.wi,
+                s.distance,
+                Some(k),
+                sampler,
+            )
+        {
+            return SampledSpectrum::ZERO;
+        }
+        let w = s.pdf.map_or(1.0, |q| {
+            power_heuristic(q * selection, self.lobe_share * self.lobe_pdf(s.wi))
+        });
+        beta * f * s.li * (s.wi.dot(self.n) * w / selection)
+    }
+
+    /// The background's contribution to a path of throughput `beta`, as a
+    /// light at infinity sampled
+    /// uniformly over the sphere, with probability `selection` among the
+    /// emitters.
+    fn background(
+        &self,
+        scene: &Scene,
+        selection: f32,
+        beta: SampledSpectrum,
+        wl: &SampledWavelengths,
+        sampler: &mut Sampler,
+    ) -> SampledSpectrum {
+        let wi = uniform_sphere(sampler.next_2d());
+        if wi.dot(self.n_geom) <= 0.0 {
+            return SampledSpectrum::ZERO;
+        }
+        let (f_d, f_s) = self.mat.direct(self.wo, wi, self.n, self.uv, wl);
+        let f = f_d + f_s;
+        if f.is_black() || !unoccluded(scene, self.p, self.n_geom, wi, f32::INFINITY, None, sampler)
+        {
+            return SampledSpectrum::ZERO;
+        }
+        // Through the medium the ray arrived in, to infinity
+        let sigma = medium_sigma_a(scene, self.medium, wl);
+        let le = scene.background.eval(wi, wl) * beer_transmittance(sigma, f32::INFINITY);
+        let pdf = BACKGROUND_PDF * selection;
+        let w = power_heuristic(pdf, self.lobe_share * self.lobe_pdf(wi));
+        beta * f * le * (wi.dot(self.n) * w / pdf)
+    }
+
+    /// The lobes' solid-angle density of `wi`.
+    fn lobe_pdf(&self, wi: Vec3) -> f32 {
+        self.mat.lobe_pdf(self.wo, wi, self.n, self.weights)
+    }
 }
 
 /// Whether a shadow ray from `p` along `wi` reaches `distance` (or, for a

@@ -51,6 +51,27 @@ pub enum Background {
 }
 
 impl Background {
+    /// Whether no direction gives any light: then escaping rays add
+    /// nothing and the path tracer sends no shadow ray to it.
+    pub fn is_black(&self) -> bool {
+        let black = |s: &Spectrum| s.max_value() <= 0.0;
+        match self {
+            Background::Constant(s) => black(s),
+            Background::Sky {
+                zenith,
+                horizon,
+                ground,
+                sun,
+            } => {
+                black(zenith)
+                    && black(horizon)
+                    && black(ground)
+                    && sun.as_ref().is_none_or(|s| black(&s.radiance))
+            }
+            Background::Stars(_) => false,
+        }
+    }
+
     /// The radiance arriving from direction `-dir` for a ray travelling along
     /// the unit vector `dir`: L = (1 − t) horizon + t zenith, t = dir.y, above
     /// the horizon; ground below.

@@ -4,8 +4,9 @@
 use super::error::{BuildError, KeyPath};
 use super::format::*;
 use super::{
-    Background, CausticSettings, Dispersion, Integrator, Light, RenderSettings, Scene, SceneSphere,
-    StarField, Sun, Surface, WhittedSettings, MAX_FILM_PIXELS, MAX_SPP,
+    Background, CausticSettings, Dispersion, Emitters, Integrator, Light, LightSampler,
+    PathSettings, RenderSettings, Scene, SceneSphere, StarField, Sun, Surface, WhittedSettings,
+    MAX_FILM_PIXELS, MAX_SPP,
 };
 use crate::geometry::{self, Accel, Camera, Filter, GeometryError, Primitive, Transform};
 use crate::material::{CoatedBase, Material};
@@ -175,6 +176,12 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             c.radius = auto_caustic_radius(&accel);
         }
     }
+    let emitters = Emitters {
+        lights: (0..lights.len() as u32)
+            .filter(|&k| !lights[k as usize].is_ambient())
+            .collect(),
+        background: !background.is_black(),
+    };
     Ok(Scene {
         settings,
         camera,
@@ -186,6 +193,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         lights,
         light_primitives,
         background,
+        emitters,
         atmosphere,
         black_hole,
         warnings,
@@ -387,10 +395,19 @@ fn render_settings(r: &RenderDef, ctx: &Context, path: &KeyPath) -> Result<Rende
                 .to_string(),
         ));
     }
+    let light_sampler = match r.path.light_sampler {
+        LightSamplerDef::All => LightSampler::All,
+        LightSamplerDef::Uniform => LightSampler::Uniform,
+    };
+    let rr_depth = int_in(r.path.rr_depth, 1, 1024, &path.key("path").key("rr_depth"))?;
     Ok(RenderSettings {
         whitted,
         integrator,
         caustics,
+        path: PathSettings {
+            light_sampler,
+            rr_depth,
+        },
         width,
         height,
         spp,

@@ -77,6 +77,42 @@ pub struct RenderDef {
     pub whitted: WhittedDef,
     /// `[render.caustics]`: photon mapping of caustics.
     pub caustics: CausticsDef,
+    /// `[render.path]`: the path tracer's light sampling and roulette.
+    pub path: PathDef,
+}
+
+/// `[render.path]`: how the path tracer (`integrator = "path"`) picks the
+/// emitters of its next-event estimation, and where its Russian roulette
+/// starts.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PathDef {
+    /// `"all"`: a shadow ray to every light and the background at each
+    /// vertex; `"uniform"`: to one of them, chosen uniformly.
+    pub light_sampler: LightSamplerDef,
+    /// Russian roulette from the `rr_depth`-th surface vertex on (Mitsuba
+    /// 3's `rr_depth`).
+    pub rr_depth: i64,
+}
+
+impl Default for PathDef {
+    fn default() -> Self {
+        Self {
+            light_sampler: LightSamplerDef::All,
+            rr_depth: 4,
+        }
+    }
+}
+
+/// `light_sampler = "all" | "uniform"`.
+#[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum LightSamplerDef {
+    /// Every light and the background at every vertex.
+    #[default]
+    All,
+    /// One of them per vertex, each with probability 1/n.
+    Uniform,
 }
 
 /// `[render.caustics]`: light that reaches diffuse surfaces through specular
@@ -249,6 +285,7 @@ impl Default for RenderDef {
             integrator: IntegratorDef::Whitted,
             whitted: WhittedDef::default(),
             caustics: CausticsDef::default(),
+            path: PathDef::default(),
         }
     }
 }

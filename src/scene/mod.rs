@@ -125,6 +125,59 @@ pub struct RenderSettings {
     pub whitted: WhittedSettings,
     /// Photon mapping of caustics; `None` when off.
     pub caustics: Option<CausticSettings>,
+    /// The path tracer's light sampling and roulette.
+    pub path: PathSettings,
+}
+
+/// The `[render.path]` table: the path tracer's choices.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PathSettings {
+    /// Which emitters each vertex's next-event estimation samples.
+    pub light_sampler: LightSampler,
+    /// Russian roulette decides after the `rr_depth`-th surface vertex
+    /// (≥ 1; 1: already at the surface the camera ray meets), as Mitsuba 3's
+    /// `rr_depth` counts.
+    pub rr_depth: u32,
+}
+
+impl Default for PathSettings {
+    fn default() -> Self {
+        Self {
+            light_sampler: LightSampler::All,
+            rr_depth: 4,
+        }
+    }
+}
+
+/// How next-event estimation chooses among the emitters (the scene's
+/// non-ambient lights and, unless black, its background).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum LightSampler {
+    /// A shadow ray to every emitter at every vertex (the Whitted lecture's
+    /// rule, and the least noise per sample for a few lights).
+    #[default]
+    All,
+    /// One emitter per vertex, each with probability 1/n, its estimate
+    /// divided by that (Mitsuba 3's `path`, pbrt-v4's `uniform` light
+    /// sampler): one shadow ray per vertex, however many lights.
+    Uniform,
+}
+
+/// The emitters next-event estimation samples, derived from the scene's
+/// lights and background when it is built.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Emitters {
+    /// Indices in [`Scene::lights`] of every light but the ambient ones.
+    pub lights: Vec<u32>,
+    /// Whether the background gives any light (it is not black everywhere).
+    pub background: bool,
+}
+
+impl Emitters {
+    /// How many emitters there are.
+    pub fn count(&self) -> usize {
+        self.lights.len() + self.background as usize
+    }
 }
 
 /// The algorithm that turns the scene into an image.
@@ -237,6 +290,8 @@ pub struct Scene {
     pub light_primitives: Vec<Option<u32>>,
     /// What escaping rays see.
     pub background: Background,
+    /// The lights and background that next-event estimation samples.
+    pub emitters: Emitters,
     /// Air of varying index around the objects, if the scene has one: rays
     /// outside objects follow curves through it.
     pub atmosphere: Option<crate::optics::gradient::Atmosphere>,
