@@ -521,9 +521,11 @@ fn resident_bytes() -> Option<u64> {
 }
 
 /// BVH build time, render time (camera rays and one shadow ray per hit, at
-/// the bench size and 4 spp) and memory of bumpy spheres of 10³ to 10⁶
-/// triangles, then the 10⁵ one on one thread against all, then that mesh
-/// placed 100 times as instances of its one BVH.
+/// the bench size and 4 spp, median of the runs) and memory (what the
+/// primitives and BVH hold, and the growth of the resident size) of bumpy
+/// spheres of 10³ to 10⁶ triangles, then the 10⁵ one on one thread against
+/// all at 16 spp, then that mesh placed 100 times as instances of its one
+/// BVH.
 fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
     use glam::Vec3;
     use newton::geometry::bumpy_sphere::BumpySphere;
@@ -562,12 +564,19 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
             scene.object_frames = vec![Transform::IDENTITY];
             Ok((scene, seconds, memory))
         };
+    // Each render timed as the median of the bench's runs: at a twentieth
+    // of a second one run is at the machine's noise
     let time_render =
         |scene: &Scene, threads: Option<u32>| -> Result<(f64, RenderStats), Failure> {
-            let start = Instant::now();
-            let (_, stats) =
-                with_threads(threads, || render(scene, &|_| {}))?.map_err(Failure::runtime)?;
-            Ok((start.elapsed().as_secs_f64(), stats))
+            let mut runs = Vec::with_capacity(args.runs as usize);
+            for _ in 0..args.runs {
+                let start = Instant::now();
+                let (_, stats) =
+                    with_threads(threads, || render(scene, &|_| {}))?.map_err(Failure::runtime)?;
+                runs.push((start.elapsed().as_secs_f64(), stats));
+            }
+            runs.sort_by(|a, b| a.0.total_cmp(&b.0));
+            Ok(runs.swap_remove(runs.len() / 2))
         };
     let mut one_copy = None;
     for triangles in [1_000, 10_000, 100_000, 1_000_000] {
@@ -577,25 +586,28 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
         }
         let n = scene.surfaces.len();
         let (seconds, stats) = time_render(&scene, args.threads)?;
-        let per_million = memory.map_or("n/a".to_string(), |m| {
-            format!(
-                "{:.0} MB per 10⁶ triangles",
-                m as f64 / 1e6 / (n as f64 / 1e6)
-            )
-        });
+        let per_million = |bytes: u64| bytes as f64 / 1e6 / (n as f64 / 1e6);
+        let resident = memory.map_or("n/a".to_string(), |m| format!("{:.0} MB", per_million(m)));
         println!(
             "bench: bumpy sphere, {n} triangles: BVH built in {build:.3} s, {}×{}, 4 spp in \
-             {seconds:.3} s ({:.2} Mrays/s), {per_million}",
+             {seconds:.3} s ({:.2} Mrays/s); per 10⁶ triangles the primitives and BVH hold \
+             {:.0} MB, the resident size grew by {resident}",
             scene.settings.width,
             scene.settings.height,
-            stats.rays as f64 / seconds / 1e6
+            stats.rays as f64 / seconds / 1e6,
+            per_million(scene.accel.heap_bytes() as u64),
         );
     }
+    // Threads: 16 spp, so that the fixed cost of a render (the pool, the
+    // film) is small beside the rendering
     let (mut scene, ..) = scene_with(100_000, args.threads)?;
+    scene.settings.spp = 16;
     let (one, _) = time_render(&scene, Some(1))?;
     let (all, _) = time_render(&scene, args.threads)?;
+    scene.settings.spp = 4;
     println!(
-        "bench: bumpy sphere, 10⁵ triangles: 1 thread {one:.3} s, {} {all:.3} s: {:.2}× faster",
+        "bench: bumpy sphere, 10⁵ triangles, 16 spp: 1 thread {one:.3} s, {} {all:.3} s: {:.2}× \
+         faster",
         args.threads
             .map_or("all cores".to_string(), |t| format!("{t} threads")),
         one / all

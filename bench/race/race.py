@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The newton–Mitsuba 3 race: the same scenes rendered by both, side by side.
 
-    python3 bench/race/race.py            # everything (about 17 minutes on 2 cores)
+    python3 bench/race/race.py            # everything (about 10 minutes on 2 cores)
     python3 bench/race/race.py --quick    # smaller images and fewer samples
 
 The first run makes a virtual environment in bench/race/.venv and installs
@@ -53,7 +53,9 @@ Per scene the script reports both renderers' render time (median of
 reach the same RMSE against a reference (both renderers' long renders
 averaged), extrapolated from the error at the race spp with RMSE ∝ 1/√spp;
 and whether the two long renders agree: the mean absolute difference of the
-two, against what noise alone gives (from two seeds of each). For the mesh
+two, against what noise alone gives (from two seeds of each). For the
+path-traced scenes it also times newton's default estimator (a shadow ray
+to every emitter) and its equal-error time. For the mesh
 scene it also reports newton's scene load + BVH build, and its BVH build
 alone, against Mitsuba's `load_dict` (which reads the mesh and builds its
 BVH in one call, so its build cannot be timed apart).
@@ -156,7 +158,8 @@ def copper_table() -> tuple[list[float], list[float], list[float]]:
 # newton
 
 
-def newton_toml(sc: Scene, width: int, height: int, spp: int) -> str:
+def newton_toml(sc: Scene, width: int, height: int, spp: int,
+                light_sampler: str = "uniform") -> str:
     c = CAMERA
     out = [
         f"# The race scene '{sc.name}' (bench/race/race.py writes it)",
@@ -169,7 +172,7 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int) -> str:
         out += ["[render.whitted]", 'shadows = "opaque"', "min_throughput = 0.0",
                 "termination = 0.0"]
     else:
-        out += ["[render.path]", f'light_sampler = "uniform"\nrr_depth = {RR_DEPTH}']
+        out += ["[render.path]", f'light_sampler = "{light_sampler}"\nrr_depth = {RR_DEPTH}']
     out += [
         "[camera]", 'type = "perspective"', f"position = {c['position']}",
         f"look_at = {c['look_at']}", f"fov_deg = {c['fov_deg']}",
@@ -212,11 +215,13 @@ def newton_bin() -> Path:
     return ROOT / "target/release/newton"
 
 
-def newton_render(sc: Scene, width: int, height: int, spp: int, seed: int, exr: Path):
+def newton_render(sc: Scene, width: int, height: int, spp: int, seed: int, exr: Path,
+                  light_sampler: str = "uniform"):
     """Renders with newton; returns (render seconds, load + BVH seconds, BVH
     seconds)."""
-    toml = OUT / f"{sc.name}.toml"
-    toml.write_text(newton_toml(sc, width, height, spp))
+    suffix = "" if light_sampler == "uniform" else f"-{light_sampler}"
+    toml = OUT / f"{sc.name}{suffix}.toml"
+    toml.write_text(newton_toml(sc, width, height, spp, light_sampler))
     run = subprocess.run(
         [str(ROOT / "target/release/newton"), "render", str(toml), "--seed", str(seed),
          "-o", str(exr.with_suffix(".png")), "--exr", str(exr)],
@@ -434,6 +439,16 @@ def main() -> None:
                 r["newton_rmse"], r["mitsuba_rmse"] = e_n, e_m
                 r["newton_time_to_target_s"] = r["newton_s"] * (e_n / target) ** 2
                 r["mitsuba_time_to_target_s"] = r["mitsuba_s"]
+                if sc.integrator == "path":
+                    # newton's default estimator, a shadow ray to every
+                    # emitter: more work per sample, less noise
+                    exr = OUT / f"{sc.name}-newton-all.exr"
+                    a_s = median([newton_render(sc, size, size, spp, 1 + i, exr, "all")[0]
+                                  for i in range(args.runs)])
+                    e_a = rmse(down(read_rgb(exr)), ref)
+                    r.update(newton_all_s=a_s, newton_all_msps=samples / a_s / 1e6,
+                             newton_all_rmse=e_a,
+                             newton_all_time_to_target_s=a_s * (e_a / target) ** 2)
             results.append(r)
             print(json.dumps(r), flush=True)
     (OUT / "results.json").write_text(json.dumps(results, indent=1))
@@ -492,6 +507,13 @@ def report(results: list[dict]) -> None:
               f"{r['newton_msps']:.2f} | {r['mitsuba_msps']:.2f} | {r['ratio']:.2f} | {eq} | "
               f"{agree} | {means} | {r['newton_load_s']:.3f} / {r['mitsuba_load_s']:.3f} | "
               f"{r['newton_bvh_s']:.3f} |")
+        if "newton_all_s" in r:
+            print(f"| {r['scene']}, newton light_sampler = \"all\" | {r['variant']} | "
+                  f"{r['newton_all_s']:.2f} | {r['mitsuba_s']:.2f} | "
+                  f"{r['newton_all_msps']:.2f} | {r['mitsuba_msps']:.2f} | "
+                  f"{r['newton_all_msps'] / r['mitsuba_msps']:.2f} | "
+                  f"{r['newton_all_time_to_target_s']:.2f} / {r['mitsuba_time_to_target_s']:.2f}"
+                  " | — | — | — | — |")
 
 
 if __name__ == "__main__":

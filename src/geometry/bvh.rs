@@ -327,6 +327,17 @@ impl Accel {
         self.bounds
     }
 
+    /// Bytes of the accelerator's primitives (without what boxed shapes
+    /// own), nodes, leaf slots and plane list: the memory it keeps in use
+    /// (reserved capacity beyond it is never touched, so never resident).
+    /// For `newton bench`'s memory per triangle.
+    pub fn heap_bytes(&self) -> usize {
+        fn bytes<T>(v: &[T]) -> usize {
+            std::mem::size_of_val(v)
+        }
+        bytes(&self.prims) + bytes(&self.nodes) + bytes(&self.slots) + bytes(&self.unbounded)
+    }
+
     /// Walks the BVH, calling `visit(slot, &mut t_far)` for each primitive
     /// in a leaf the ray reaches within `[t_min, t_far]`; `visit`
     /// may shrink `t_far`, and returning `true` stops the walk (and makes

@@ -104,6 +104,28 @@ mod tests {
     use super::*;
 
     #[test]
+    fn only_a_background_black_everywhere_is_black() {
+        let c = |v: f32| Spectrum::constant(v).unwrap();
+        assert!(Background::Constant(c(0.0)).is_black());
+        assert!(!Background::Constant(c(0.05)).is_black());
+        let sky = |ground: f32, sun: Option<f32>| Background::Sky {
+            zenith: c(0.0),
+            horizon: c(0.0),
+            ground: c(ground),
+            sun: sun.map(|l| Sun {
+                direction: DVec3::Y,
+                cos_radius: 0.9999,
+                radiance: c(l),
+            }),
+        };
+        assert!(sky(0.0, None).is_black());
+        assert!(sky(0.0, Some(0.0)).is_black());
+        // Light from below the horizon only, or from the sun's disc only
+        assert!(!sky(0.1, None).is_black());
+        assert!(!sky(0.0, Some(1e3)).is_black());
+    }
+
+    #[test]
     fn sky_blends_by_elevation() {
         let sky = Background::Sky {
             zenith: Spectrum::constant(1.0).unwrap(),
