@@ -294,9 +294,8 @@ impl Vertex<'_> {
     }
 
     /// The background's contribution to a path of throughput `beta`, as a
-    /// light at infinity sampled
-    /// uniformly over the sphere, with probability `selection` among the
-    /// emitters.
+    /// light at infinity sampled uniformly over the sphere, itself chosen
+    /// with probability `selection` among the emitters.
     fn background(
         &self,
         scene: &Scene,
