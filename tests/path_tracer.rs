@@ -258,6 +258,65 @@ fn two_sphere_lights_and_a_sky_give_their_closed_form_with_either_light_sampler(
 }
 
 #[test]
+fn a_sun_disc_lights_the_floor_by_its_closed_form() {
+    // A floor (ρ = 0.5) under a black sky with the real Sun's disc (radius
+    // 0.26645°) at 40° elevation, radiance 10⁴: the disc's projected solid
+    // angle is π sin²ρ cos θ, so the floor's radiance is ρ L sin²ρ cos θ
+    // everywhere. Uniform shadow-ray directions meet the disc once in 2·10⁵
+    // tries, so only shadow rays aimed at the disc find it; with them, half
+    // the samples carry its light. Measured over 8 seeds: 0.5 % rms, the
+    // worst 1.2 % off; with uniform shadow rays alone, −100 % to +32 %.
+    let elevation = 40f64.to_radians();
+    let scene = common::scene(&format!(
+        r#"
+        [render]
+        width = 32
+        height = 24
+        spp = 64
+        max_depth = 2
+        integrator = "path"
+        [camera]
+        type = "perspective"
+        position = [3, 1.2, 0]
+        look_at = [0, 0, 0]
+        fov_deg = 30
+        [background]
+        type = "sky"
+        sun = {{ direction = [0, {}, {}], spectrum = 1e4 }}
+        [materials.floor]
+        type = "diffuse"
+        reflectance = 0.5
+        [[objects]]
+        shape = {{ type = "plane", point = [0, 0, 0], normal = [0, 1, 0] }}
+        material = "floor"
+        "#,
+        elevation.sin(),
+        elevation.cos()
+    ));
+    let (film, _) = render(&scene, &|_| {}).unwrap();
+    let xyz = film.to_xyz();
+    let (w, h) = (scene.settings.width, scene.settings.height);
+    let rho = 0.26645f64.to_radians();
+    let want = 0.5 * 1e4 * rho.sin().powi(2) * elevation.sin();
+    let (mut got, mut n) = (0.0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let r = scene
+                .camera
+                .generate_ray(x as f32 + 0.5, y as f32 + 0.5, w, h);
+            // Pixels whose filter footprint is wholly on the floor
+            if r.dir.y < -0.05 {
+                got += xyz[(y * w + x) as usize].y;
+                n += 1;
+            }
+        }
+    }
+    let got = got / n as f64;
+    assert!(n > 300, "{n}");
+    assert!((got / want - 1.0).abs() < 0.02, "{got} against {want}");
+}
+
+#[test]
 fn russian_roulette_from_the_first_vertex_leaves_the_furnace_white() {
     // Roulette from the first surface vertex on (rr_depth = 1) divides every
     // surviving path by its survival probability, so the albedo-1 sphere

@@ -15,7 +15,8 @@
 //!   probability 1/n, its estimate divided by that (Mitsuba 3's `path`,
 //!   pbrt-v4's `UniformLightSampler`). Point, spot, beam and directional
 //!   lights are deltas, weight 1; sphere lights are sampled over the cone
-//!   they subtend and the background uniformly over the sphere, both
+//!   they subtend and the background uniformly over the sphere (a sky's sun
+//!   disc gets half the samples, over its own cone), both
 //!   MIS-weighted against the lobes' pdf, with the choice's probability in
 //!   the light's density on both sides of the heuristic;
 //! - **continuation**: a lobe (drawn from the material's lobe pdf), the
@@ -36,18 +37,12 @@
 
 use super::media::{crossing, medium_sigma_a, Crossing, Medium, MediumStack};
 use super::whitted::{facing, shadow_reach, Sampler};
-use crate::geometry::sampling::uniform_sphere;
 use crate::geometry::{offset_origin, Ray};
 use crate::material::Material;
 use crate::optics::{beer_transmittance, reflect, refract};
 use crate::scene::{LightSampler, Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::{Vec2, Vec3, Vec4};
-use std::f32::consts::PI;
-
-/// The solid-angle density of the background's next-event estimation
-/// (uniform over the sphere).
-const BACKGROUND_PDF: f32 = 1.0 / (4.0 * PI);
 
 /// Veach's power heuristic (β = 2) for a sample of density `a` against a
 /// competing strategy of density `b`.
@@ -91,7 +86,9 @@ pub fn path_radiance(
         let Some(hit) = scene.accel.intersect(&ray, 0.0, f32::INFINITY) else {
             let sigma = medium_sigma_a(scene, media.top(), wl);
             let le = scene.background.eval(ray.dir, wl) * beer_transmittance(sigma, f32::INFINITY);
-            let w = lobe_pdf.map_or(1.0, |p| power_heuristic(p, BACKGROUND_PDF * selection));
+            let w = lobe_pdf.map_or(1.0, |p| {
+                power_heuristic(p, scene.background.direction_pdf(ray.dir) * selection)
+            });
             l += beta * le * w;
             break;
         };
@@ -294,8 +291,9 @@ impl Vertex<'_> {
     }
 
     /// The background's contribution to a path of throughput `beta`, as a
-    /// light at infinity sampled uniformly over the sphere, itself chosen
-    /// with probability `selection` among the emitters.
+    /// light at infinity sampled by
+    /// [`crate::scene::Background::sample_direction`], itself chosen with
+    /// probability `selection` among the emitters.
     fn background(
         &self,
         scene: &Scene,
@@ -304,7 +302,7 @@ impl Vertex<'_> {
         wl: &SampledWavelengths,
         sampler: &mut Sampler,
     ) -> SampledSpectrum {
-        let wi = uniform_sphere(sampler.next_2d());
+        let (wi, pdf) = scene.background.sample_direction(sampler.next_2d());
         if wi.dot(self.n_geom) <= 0.0 {
             return SampledSpectrum::ZERO;
         }
@@ -317,7 +315,7 @@ impl Vertex<'_> {
         // Through the medium the ray arrived in, to infinity
         let sigma = medium_sigma_a(scene, self.medium, wl);
         let le = scene.background.eval(wi, wl) * beer_transmittance(sigma, f32::INFINITY);
-        let pdf = BACKGROUND_PDF * selection;
+        let pdf = pdf * selection;
         let w = power_heuristic(pdf, self.lobe_share * self.lobe_pdf(wi));
         beta * f * le * (wi.dot(self.n) * w / pdf)
     }

@@ -7,8 +7,18 @@
 //! ([`StarField`]).
 
 use super::stars::StarField;
+use crate::geometry::sampling::uniform_sphere;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
-use glam::{DVec3, Vec3};
+use glam::{DVec3, Vec2, Vec3};
+use std::f64::consts::PI;
+
+/// The solid-angle density of a direction drawn uniformly over the sphere,
+/// sr⁻¹.
+pub const UNIFORM_SPHERE_PDF: f32 = (1.0 / (4.0 * PI)) as f32;
+
+/// The share of a sunny sky's next-event samples aimed into the sun's disc
+/// (the rest go uniformly over the sphere, for the sky around it).
+const SUN_SHARE: f32 = 0.5;
 
 /// A sun in the sky: a disc of uniform radiance (no limb darkening).
 #[derive(Clone, Debug, PartialEq)]
@@ -27,6 +37,28 @@ impl Sun {
     /// which f32 resolves only to 3″.
     fn covers(&self, dir: Vec3) -> bool {
         dir.as_dvec3().normalize().dot(self.direction) >= self.cos_radius
+    }
+
+    /// The disc's solid angle, 2π (1 − cos ρ), sr.
+    fn solid_angle(&self) -> f64 {
+        2.0 * PI * (1.0 - self.cos_radius)
+    }
+
+    /// A direction uniform over the disc's cone from `u` ∈ [0, 1)², in f64
+    /// (1 − cos θ = u.x (1 − cos ρ) keeps its precision) about an
+    /// orthonormal basis of the sun's direction (Duff et al. 2017).
+    fn sample(&self, u: Vec2) -> Vec3 {
+        let one_minus_cos = u.x as f64 * (1.0 - self.cos_radius);
+        let cos_theta = 1.0 - one_minus_cos;
+        let sin_theta = (one_minus_cos * (2.0 - one_minus_cos)).max(0.0).sqrt();
+        let phi = 2.0 * PI * u.y as f64;
+        let n = self.direction;
+        let sign = 1f64.copysign(n.z);
+        let a = -1.0 / (sign + n.z);
+        let b = n.x * n.y * a;
+        let t = DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
+        let bt = DVec3::new(b, sign + n.y * n.y * a, -n.y);
+        (sin_theta * (phi.cos() * t + phi.sin() * bt) + cos_theta * n).as_vec3()
     }
 }
 
@@ -72,6 +104,43 @@ impl Background {
         }
     }
 
+    /// A direction for next-event estimation towards the background, from
+    /// `u` ∈ [0, 1)², and its solid-angle density (sr⁻¹,
+    /// [`Background::direction_pdf`]): uniform over the sphere, except under
+    /// a sky with a sun, where half the samples go uniformly into the sun's
+    /// disc, a light far brighter than the rest of the sky and too small
+    /// (6.8·10⁻⁵ sr for the real Sun) for uniform samples to find.
+    pub fn sample_direction(&self, u: Vec2) -> (Vec3, f32) {
+        match self {
+            Background::Sky { sun: Some(sun), .. } => {
+                let dir = if u.x < SUN_SHARE {
+                    sun.sample(Vec2::new(u.x / SUN_SHARE, u.y))
+                } else {
+                    uniform_sphere(Vec2::new((u.x - SUN_SHARE) / (1.0 - SUN_SHARE), u.y))
+                };
+                (dir, self.direction_pdf(dir))
+            }
+            _ => (uniform_sphere(u), UNIFORM_SPHERE_PDF),
+        }
+    }
+
+    /// The density with which [`Background::sample_direction`] draws the
+    /// unit direction `dir`, sr⁻¹: for a sunny sky the mixture of the
+    /// uniform density and, inside the disc, the disc's.
+    pub fn direction_pdf(&self, dir: Vec3) -> f32 {
+        match self {
+            Background::Sky { sun: Some(sun), .. } => {
+                let in_disc = if sun.covers(dir) {
+                    SUN_SHARE / sun.solid_angle() as f32
+                } else {
+                    0.0
+                };
+                (1.0 - SUN_SHARE) * UNIFORM_SPHERE_PDF + in_disc
+            }
+            _ => UNIFORM_SPHERE_PDF,
+        }
+    }
+
     /// The radiance arriving from direction `-dir` for a ray travelling along
     /// the unit vector `dir`: L = (1 − t) horizon + t zenith, t = dir.y, above
     /// the horizon; ground below.
@@ -102,6 +171,47 @@ impl Background {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sun_samples_fall_in_the_disc_and_the_mixture_density_integrates_to_one() {
+        // A 10° sun, so that uniform directions meet it often enough to
+        // integrate the density by Monte Carlo: E[4π p(d)] over uniform d is
+        // ∫ p dω = 1. The disc takes 0.76 % of the sphere, so 2·10⁵ uniform
+        // samples estimate its term (weight 0.5/0.76 % = 66) to about 1.3 %
+        // of that term, 0.7 % of the whole: 2 % is three standard errors.
+        let sky = Background::Sky {
+            zenith: Spectrum::constant(1.0).unwrap(),
+            horizon: Spectrum::constant(1.0).unwrap(),
+            ground: Spectrum::constant(0.0).unwrap(),
+            sun: Some(Sun {
+                direction: DVec3::new(0.3, 0.8, -0.2).normalize(),
+                cos_radius: 10f64.to_radians().cos(),
+                radiance: Spectrum::constant(50.0).unwrap(),
+            }),
+        };
+        let n = 200_000;
+        let mut rng = rand_pcg::Pcg32::new(7, 11);
+        let mut u = || Vec2::new(rand::Rng::gen(&mut rng), rand::Rng::gen(&mut rng));
+        let mut integral = 0.0f64;
+        for _ in 0..n {
+            let d = uniform_sphere(u());
+            integral += (4.0 * PI) * sky.direction_pdf(d) as f64;
+        }
+        integral /= n as f64;
+        assert!((integral - 1.0).abs() < 0.02, "∫ p dω = {integral}");
+        // Samples with u.x below the sun's share are in the disc, and report
+        // the mixture's density there
+        for _ in 0..1000 {
+            let v = u() * Vec2::new(SUN_SHARE, 1.0);
+            let (d, pdf) = sky.sample_direction(v);
+            let Background::Sky { sun: Some(sun), .. } = &sky else {
+                unreachable!()
+            };
+            assert!(sun.covers(d), "{d}");
+            assert_eq!(pdf, sky.direction_pdf(d));
+            assert!((d.length() - 1.0).abs() < 1e-6);
+        }
+    }
 
     #[test]
     fn only_a_background_black_everywhere_is_black() {
