@@ -34,6 +34,15 @@ fn furnace(materials: &str, object: &str, spp: u32) -> Scene {
     ))
 }
 
+/// A Lambertian sphere of albedo 1 in the furnace, at 64 spp.
+fn white_furnace() -> Scene {
+    furnace(
+        "[materials.white]\ntype = \"diffuse\"\nreflectance = 1.0",
+        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"white\"",
+        64,
+    )
+}
+
 /// Mean XYZ over the pixels and the largest per-pixel deviation from `y`.
 fn stats(scene: &Scene) -> (DVec3, f64) {
     let (film, st) = render(scene, &|_| {}).unwrap();
@@ -50,12 +59,7 @@ fn a_white_lambertian_sphere_in_a_furnace_vanishes() {
     // every pixel's expected radiance is the background's (0.5: XYZ = 0.5
     // each, as for any constant spectrum in newton's normalisation). The
     // mean over 576 pixels × 64 samples has a standard error under 0.2 %.
-    let scene = furnace(
-        "[materials.white]\ntype = \"diffuse\"\nreflectance = 1.0",
-        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"white\"",
-        64,
-    );
-    let (mean, worst) = stats(&scene);
+    let (mean, worst) = stats(&white_furnace());
     assert!(
         (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
         "{mean}"
@@ -323,12 +327,7 @@ fn russian_roulette_from_the_first_vertex_leaves_the_furnace_white() {
     // still vanishes into the background; with the uniform light sampler
     // the background is the only emitter. The same standard error as the
     // furnace above.
-    let scene = furnace(
-        "[materials.white]\ntype = \"diffuse\"\nreflectance = 1.0",
-        "shape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\nmaterial = \"white\"",
-        64,
-    );
-    let mut scene = scene;
+    let mut scene = white_furnace();
     scene.settings.path.rr_depth = 1;
     scene.settings.path.light_sampler = newton::scene::LightSampler::Uniform;
     let (mean, _) = stats(&scene);

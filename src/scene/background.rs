@@ -176,9 +176,9 @@ mod tests {
     fn sun_samples_fall_in_the_disc_and_the_mixture_density_integrates_to_one() {
         // A 10° sun, so that uniform directions meet it often enough to
         // integrate the density by Monte Carlo: E[4π p(d)] over uniform d is
-        // ∫ p dω = 1. The disc takes 0.76 % of the sphere, so 2·10⁵ uniform
-        // samples estimate its term (weight 0.5/0.76 % = 66) to about 1.3 %
-        // of that term, 0.7 % of the whole: 2 % is three standard errors.
+        // ∫ p dω = 1. 4π p is 0.5 outside the disc and 66 inside, which
+        // takes 0.76 % of the sphere, so 2·10⁶ uniform samples estimate the
+        // integral with a standard error of 0.4 %: 2 % is five of them.
         let sky = Background::Sky {
             zenith: Spectrum::constant(1.0).unwrap(),
             horizon: Spectrum::constant(1.0).unwrap(),
@@ -189,7 +189,7 @@ mod tests {
                 radiance: Spectrum::constant(50.0).unwrap(),
             }),
         };
-        let n = 200_000;
+        let n = 2_000_000;
         let mut rng = rand_pcg::Pcg32::new(7, 11);
         let mut u = || Vec2::new(rand::Rng::gen(&mut rng), rand::Rng::gen(&mut rng));
         let mut integral = 0.0f64;
