@@ -289,6 +289,25 @@ impl<'a> Body<'a> {
         })
     }
 
+    /// The f32 at byte `at` of `row` in this binary body's byte order.
+    fn f32_at(&self, row: &[u8], at: usize) -> f32 {
+        let b = [row[at], row[at + 1], row[at + 2], row[at + 3]];
+        match self.encoding {
+            Encoding::Big => f32::from_be_bytes(b),
+            _ => f32::from_le_bytes(b),
+        }
+    }
+
+    /// The 32-bit integer at byte `at` of `row` in this binary body's byte
+    /// order (an `int`; a `uint` is the same bits).
+    fn i32_at(&self, row: &[u8], at: usize) -> i32 {
+        let b = [row[at], row[at + 1], row[at + 2], row[at + 3]];
+        match self.encoding {
+            Encoding::Big => i32::from_be_bytes(b),
+            _ => i32::from_le_bytes(b),
+        }
+    }
+
     /// The next whitespace-separated word of an ASCII body, parsed.
     fn word(&mut self, ty: Scalar) -> Result<f64, String> {
         while let Some(&c) = self.bytes.get(self.at) {
@@ -382,35 +401,40 @@ fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Resu
     mesh.positions.reserve(element.count.min(1 << 26));
     let mut normals = Vec::new();
     let mut uvs = Vec::new();
-    let mut values = vec![0.0f64; element.properties.len()];
-    for row in 0..element.count {
-        for (k, p) in element.properties.iter().enumerate() {
-            values[k] = match p {
-                Property::Scalar { ty, .. } => body.value(*ty),
-                Property::List { count, item, .. } => {
-                    // A list on a vertex: read past it
-                    list_len(body, *count).and_then(|len| {
-                        (0..len).try_for_each(|_| body.value(*item).map(|_| ()))?;
-                        Ok(0.0)
-                    })
-                }
-            }
-            .map_err(|e| row_error(element, row, body, e))?;
-        }
-        mesh.positions.push(Vec3::new(
-            values[x] as f32,
-            values[y] as f32,
-            values[z] as f32,
-        ));
+    // One vertex from its row's values, by property index
+    let mut push = |value: &dyn Fn(usize) -> f32| {
+        mesh.positions.push(Vec3::new(value(x), value(y), value(z)));
         if let Some([a, b, c]) = normal {
-            normals.push(Vec3::new(
-                values[a] as f32,
-                values[b] as f32,
-                values[c] as f32,
-            ));
+            normals.push(Vec3::new(value(a), value(b), value(c)));
         }
         if let Some((u, v)) = uv {
-            uvs.push(Vec2::new(values[u] as f32, values[v] as f32));
+            uvs.push(Vec2::new(value(u), value(v)));
+        }
+    };
+    if let Some(rows) = float_rows(body, element) {
+        // The common binary layout, every property a float: rows of fixed
+        // size, read straight from the bytes
+        for row in rows {
+            push(&|k| body.f32_at(row, 4 * k));
+        }
+        body.at += 4 * element.properties.len() * element.count;
+    } else {
+        let mut values = vec![0.0f64; element.properties.len()];
+        for row in 0..element.count {
+            for (k, p) in element.properties.iter().enumerate() {
+                values[k] = match p {
+                    Property::Scalar { ty, .. } => body.value(*ty),
+                    Property::List { count, item, .. } => {
+                        // A list on a vertex: read past it
+                        list_len(body, *count).and_then(|len| {
+                            (0..len).try_for_each(|_| body.value(*item).map(|_| ()))?;
+                            Ok(0.0)
+                        })
+                    }
+                }
+                .map_err(|e| row_error(element, row, body, e))?;
+            }
+            push(&|k| values[k] as f32);
         }
     }
     if normal.is_some() {
@@ -422,6 +446,28 @@ fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Resu
     Ok(())
 }
 
+/// The rows of a binary `element` whose properties are all floats, if it
+/// is one and the body holds all of them (a short body is left to the
+/// general reader, whose error says which row ends early).
+fn float_rows<'a>(body: &Body<'a>, element: &Element) -> Option<std::slice::ChunksExact<'a, u8>> {
+    let all_float = element.properties.iter().all(|p| {
+        matches!(
+            p,
+            Property::Scalar {
+                ty: Scalar::F32,
+                ..
+            }
+        )
+    });
+    let size = 4 * element.properties.len();
+    let bytes = size.checked_mul(element.count)?;
+    if body.encoding == Encoding::Ascii || !all_float || size == 0 {
+        return None;
+    }
+    let rows = body.bytes.get(body.at..body.at.checked_add(bytes)?)?;
+    Some(rows.chunks_exact(size))
+}
+
 fn read_faces(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Result<(), String> {
     let list = element.properties.iter().position(|p| {
         matches!(p, Property::List { name, .. } if name == "vertex_indices" || name == "vertex_index")
@@ -429,6 +475,9 @@ fn read_faces(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Result<
     let Some(list) = list else {
         return Err("element face has no vertex_indices list".to_string());
     };
+    if read_binary_triangles(body, element, mesh) {
+        return Ok(());
+    }
     let mut polygon: Vec<u32> = Vec::new();
     for row in 0..element.count {
         for (k, p) in element.properties.iter().enumerate() {
@@ -463,6 +512,49 @@ fn read_faces(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Result<
         }
     }
     Ok(())
+}
+
+/// The common binary face layout, one `uchar` count and `int` or `uint`
+/// indices per row, read straight from the bytes when every row is a
+/// triangle with valid indices and the body holds them all; `false` (and
+/// nothing read) otherwise, for the general reader to read or to report.
+fn read_binary_triangles(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> bool {
+    let signed = match element.properties.as_slice() {
+        [Property::List {
+            count: Scalar::U8,
+            item,
+            ..
+        }] if body.encoding != Encoding::Ascii => match item {
+            Scalar::I32 => true,
+            Scalar::U32 => false,
+            _ => return false,
+        },
+        _ => return false,
+    };
+    const ROW: usize = 1 + 3 * 4;
+    let Some(end) = element
+        .count
+        .checked_mul(ROW)
+        .and_then(|n| body.at.checked_add(n))
+    else {
+        return false;
+    };
+    let Some(rows) = body.bytes.get(body.at..end) else {
+        return false;
+    };
+    let valid = rows
+        .chunks_exact(ROW)
+        .all(|row| row[0] == 3 && (!signed || (0..3).all(|k| body.i32_at(row, 1 + 4 * k) >= 0)));
+    if !valid {
+        return false;
+    }
+    mesh.indices.reserve(3 * element.count);
+    for row in rows.chunks_exact(ROW) {
+        mesh.indices
+            .extend((0..3).map(|k| body.i32_at(row, 1 + 4 * k) as u32));
+    }
+    body.at = end;
+    true
 }
 
 fn skip(body: &mut Body, element: &Element) -> Result<(), String> {
@@ -615,6 +707,92 @@ end_header
         }
         let e = parse(b"ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\nproperty float y\nproperty float z\nend_header\n").unwrap_err();
         assert!(e.contains("no triangles") || e.contains("no faces"), "{e}");
+    }
+
+    /// Four vertices (float position, normal, uv) and the faces `faces`, in
+    /// the common binary layout (`list uchar int` or `uint` indices), and
+    /// the same mesh as ASCII.
+    fn common_layout(big: bool, signed: bool, faces: &[&[i32]]) -> (Vec<u8>, String) {
+        let index = if signed { "int" } else { "uint" };
+        let head = |format: &str| {
+            format!(
+                "ply\nformat {format} 1.0\nelement vertex 4\nproperty float x\nproperty float y\n\
+                 property float z\nproperty float nx\nproperty float ny\nproperty float nz\n\
+                 property float u\nproperty float v\nelement face {}\n\
+                 property list uchar {index} vertex_indices\nend_header\n",
+                faces.len()
+            )
+        };
+        let order = if big {
+            "binary_big_endian"
+        } else {
+            "binary_little_endian"
+        };
+        let mut bin = head(order).into_bytes();
+        let mut ascii = head("ascii");
+        let word = |v: [u8; 4]| if big { v } else { [v[3], v[2], v[1], v[0]] };
+        for k in 0..4 {
+            let row = [
+                k as f32,
+                (k * k) as f32 * 0.5,
+                -1.25,
+                0.0,
+                0.6,
+                0.8,
+                0.25 * k as f32,
+                1.0,
+            ];
+            for v in row {
+                bin.extend(word(v.to_be_bytes()));
+                ascii += &format!("{v} ");
+            }
+            ascii += "\n";
+        }
+        for face in faces {
+            bin.push(face.len() as u8);
+            ascii += &face.len().to_string();
+            for &i in *face {
+                bin.extend(word(i.to_be_bytes()));
+                ascii += &format!(" {i}");
+            }
+            ascii += "\n";
+        }
+        (bin, ascii)
+    }
+
+    #[test]
+    fn the_common_binary_layout_reads_like_the_general_reader() {
+        // Float vertices and triangle faces are read straight from the
+        // bytes; the ASCII twin goes through the value-by-value reader
+        for big in [false, true] {
+            for signed in [false, true] {
+                let (bin, ascii) = common_layout(big, signed, &[&[0, 1, 2], &[2, 3, 0]]);
+                let mesh = parse(&bin).unwrap();
+                assert_eq!(mesh, parse(ascii.as_bytes()).unwrap(), "{big} {signed}");
+                assert_eq!(mesh.indices, [0, 1, 2, 2, 3, 0]);
+                assert_eq!(mesh.positions[3], Vec3::new(3.0, 4.5, -1.25));
+                assert_eq!(mesh.uvs.as_ref().unwrap()[2], Vec2::new(0.5, 1.0));
+            }
+        }
+        // A quad among the triangles: the general reader fans it
+        let (bin, ascii) = common_layout(false, true, &[&[0, 1, 2], &[0, 1, 2, 3]]);
+        let mesh = parse(&bin).unwrap();
+        assert_eq!(mesh, parse(ascii.as_bytes()).unwrap());
+        assert_eq!(mesh.indices.len(), 9);
+        // A negative index, and every truncation, are the general reader's
+        // errors
+        let (bin, _) = common_layout(false, true, &[&[0, 1, 2], &[0, -1, 2]]);
+        let e = parse(&bin).unwrap_err();
+        assert!(
+            e.contains("face row 2 of 2") && e.contains("out of range"),
+            "{e}"
+        );
+        let (full, _) = common_layout(true, false, &[&[0, 1, 2], &[2, 3, 0]]);
+        let body_start = full.windows(11).position(|w| w == b"end_header\n").unwrap() + 11;
+        for cut in body_start..full.len() {
+            let e = parse(&full[..cut]).unwrap_err();
+            assert!(e.contains("ends early") && e.contains("row"), "{cut}: {e}");
+        }
     }
 
     #[test]
