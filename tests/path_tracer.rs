@@ -237,25 +237,27 @@ fn a_sphere_light_gives_its_closed_form_irradiance() {
 }
 
 #[test]
-fn two_sphere_lights_and_a_sky_give_their_closed_form_with_either_light_sampler() {
+fn two_sphere_lights_and_a_sky_give_their_closed_form_with_every_light_sampler() {
     // Three emitters: next-event estimation either samples all of them at
-    // every vertex or picks one with probability 1/3 and divides by it
-    // (Mitsuba 3's choice), its MIS weight against the lobe samples taking
-    // the 1/3 into its density. Both must give the closed form. The lights
-    // are large, so that the lobe samples find them often and a density
-    // without the 1/3 biases the estimate (by −4 % for the lights' and −9 %
-    // for the sky's, measured); their discs never overlap as seen from the
-    // floor in view. Measured over 8 seeds at 256 spp: the pixel-centre
-    // approximation reads 0.15 % low, and the uniform sampler's sum scatters
-    // by 0.1 % (rms) about it; the worst of the 16 was 0.36 % off.
+    // every vertex, or picks one with probability 1/3 (Mitsuba 3's choice)
+    // or in proportion to its power and divides by it, its MIS weight
+    // against the lobe samples taking that probability into its density.
+    // Each must give the closed form. The lights are large, so that the
+    // lobe samples find them often and a density without the 1/3 biases
+    // the estimate (by −4 % for the lights' and −9 % for the sky's,
+    // measured); their discs never overlap as seen from the floor in view.
+    // Measured over 8 seeds at 256 spp: the pixel-centre approximation
+    // reads 0.15 % low, and the sums of the uniform and power samplers
+    // scatter by 0.1–0.2 % (rms) about it; the worst of the 24 was 0.41 %
+    // off. 0.8 % is twice that, and below the +1.0 to +1.4 % that the power
+    // sampler reads when the lights' MIS density takes 1/3 for their
+    // probability (measured).
     let lights = [([0.0, 2.0, 0.0], 0.8, 1.0), ([1.5, 1.8, -1.0], 0.5, 2.0)];
-    for path in [
-        "{ light_sampler = \"all\" }",
-        "{ light_sampler = \"uniform\" }",
-    ] {
-        let (got, want) = lit_floor(&lights, 0.1, path, 256);
+    for sampler in ["all", "uniform", "power"] {
+        let path = format!("{{ light_sampler = \"{sampler}\" }}");
+        let (got, want) = lit_floor(&lights, 0.1, &path, 256);
         assert!(
-            (got / want - 1.0).abs() < 0.01,
+            (got / want - 1.0).abs() < 0.008,
             "{path}: {got} against {want}"
         );
     }
@@ -350,12 +352,13 @@ fn bad_path_settings_name_the_key_and_the_choices() {
         .err()
         .map(|e| e.to_string())
     };
-    let e = parse("light_sampler = \"power\"").unwrap();
+    let e = parse("light_sampler = \"bvh\"").unwrap();
     assert!(
         e.contains("s.toml:4:")
             && e.contains("light_sampler")
-            && e.contains("`all`")
-            && e.contains("`uniform`"),
+            && ["`all`", "`uniform`", "`power`"]
+                .iter()
+                .all(|c| e.contains(c)),
         "{e}"
     );
     let e = parse("rr_depth = 0").unwrap();

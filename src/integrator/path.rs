@@ -12,8 +12,9 @@
 //!   emitters (the lights but the ambient ones, and the background unless
 //!   it is black): with `[render.path] light_sampler = "all"` one shadow
 //!   ray to each of them, with `"uniform"` one to an emitter chosen with
-//!   probability 1/n, its estimate divided by that (Mitsuba 3's `path`,
-//!   pbrt-v4's `UniformLightSampler`). Point, spot, beam and directional
+//!   probability 1/n (Mitsuba 3's `path`, pbrt-v4's `UniformLightSampler`),
+//!   with `"power"` one chosen in proportion to its power (pbrt-v4's
+//!   `PowerLightSampler`), its estimate divided by that probability. Point, spot, beam and directional
 //!   lights are deltas, weight 1; sphere lights are sampled over the cone
 //!   they subtend and the background uniformly over the sphere (a sky's sun
 //!   disc gets half the samples, over its own cone), both
@@ -40,7 +41,7 @@ use super::whitted::{facing, shadow_reach, Sampler};
 use crate::geometry::{offset_origin, Ray};
 use crate::material::Material;
 use crate::optics::{beer_transmittance, reflect, refract};
-use crate::scene::{LightSampler, Scene, Surface};
+use crate::scene::{Emitter, LightSampler, Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::{Vec2, Vec3, Vec4};
 
@@ -74,20 +75,18 @@ pub fn path_radiance(
     // delta event or for the camera ray), and where it left from
     let mut lobe_pdf: Option<f32> = None;
     let mut origin = ray.origin;
-    // The probability with which next-event estimation picks a given
-    // emitter: 1 when it samples them all, 1/n when it picks one of n
-    let n_emitters = scene.emitters.count();
-    let selection = match scene.settings.path.light_sampler {
-        LightSampler::All => 1.0,
-        LightSampler::Uniform => 1.0 / n_emitters.max(1) as f32,
-    };
+    // The probability with which next-event estimation picks an emitter: 1
+    // when it samples them all
+    let sampling = scene.settings.path.light_sampler;
+    let picked = |e: Emitter| scene.emitters.probability(sampling, e);
     for depth in 1..=scene.settings.max_depth.max(1) {
         sampler.rays += 1;
         let Some(hit) = scene.accel.intersect(&ray, 0.0, f32::INFINITY) else {
             let sigma = medium_sigma_a(scene, media.top(), wl);
             let le = scene.background.eval(ray.dir, wl) * beer_transmittance(sigma, f32::INFINITY);
             let w = lobe_pdf.map_or(1.0, |p| {
-                power_heuristic(p, scene.background.direction_pdf(ray.dir) * selection)
+                let q = scene.background.direction_pdf(ray.dir) * picked(Emitter::Background);
+                power_heuristic(p, q)
             });
             l += beta * le * w;
             break;
@@ -97,7 +96,7 @@ pub fn path_radiance(
                 let light = &scene.lights[k as usize];
                 let sigma = medium_sigma_a(scene, media.top(), wl);
                 let w = match (lobe_pdf, light.pdf_li(origin)) {
-                    (Some(p), Some(q)) => power_heuristic(p, q * selection),
+                    (Some(p), Some(q)) => power_heuristic(p, q * picked(Emitter::Light(k))),
                     _ => 1.0,
                 };
                 l += beta * light.emitted(wl) * beer_transmittance(sigma, hit.t) * w;
@@ -167,26 +166,19 @@ pub fn path_radiance(
                 lobe_share,
                 medium: cross.before,
             };
-            match scene.settings.path.light_sampler {
-                LightSampler::All => {
-                    for &k in &scene.emitters.lights {
-                        l += vertex.light(scene, k, 1.0, beta, wl, sampler);
-                    }
-                    if scene.emitters.background {
-                        l += vertex.background(scene, 1.0, beta, wl, sampler);
-                    }
+            if sampling == LightSampler::All {
+                for &k in &scene.emitters.lights {
+                    l += vertex.light(scene, k, 1.0, beta, wl, sampler);
                 }
-                LightSampler::Uniform if n_emitters > 0 => {
-                    // One emitter, chosen with probability `selection`: the
-                    // lights in order, then the background
-                    let u = sampler.next_1d() * n_emitters as f32;
-                    let i = (u as usize).min(n_emitters - 1);
-                    l += match scene.emitters.lights.get(i) {
-                        Some(&k) => vertex.light(scene, k, selection, beta, wl, sampler),
-                        None => vertex.background(scene, selection, beta, wl, sampler),
-                    };
+                if scene.emitters.background {
+                    l += vertex.background(scene, 1.0, beta, wl, sampler);
                 }
-                LightSampler::Uniform => {}
+            } else if let Some((e, p)) = scene.emitters.choose(sampling, sampler.next_1d()) {
+                // One emitter, picked with probability p
+                l += match e {
+                    Emitter::Light(k) => vertex.light(scene, k, p, beta, wl, sampler),
+                    Emitter::Background => vertex.background(scene, p, beta, wl, sampler),
+                };
             }
         }
         // Continue along one of them

@@ -104,6 +104,32 @@ impl Background {
         }
     }
 
+    /// ∫∫ L(ω, λ) dω dλ over the sphere and 360–830 nm, W·m⁻²·nm⁻¹·sr⁻¹
+    /// times sr·nm: with the sky's blend, π (I_horizon + I_zenith) above the
+    /// horizon (∫ dω = 2π and ∫ d_y dω = π over the upper half), 2π I_ground
+    /// below, and the sun's disc Ω I_sun in front of the sky (the sky
+    /// behind it, a part in 10⁵, is not taken out); for stars an estimate
+    /// ([`StarField::radiant_integral`]). For the power light sampler.
+    pub fn radiant_integral(&self) -> f64 {
+        use std::f64::consts::PI;
+        match self {
+            Background::Constant(s) => 4.0 * PI * s.integral(),
+            Background::Sky {
+                zenith,
+                horizon,
+                ground,
+                sun,
+            } => {
+                PI * (horizon.integral() + zenith.integral())
+                    + 2.0 * PI * ground.integral()
+                    + sun
+                        .as_ref()
+                        .map_or(0.0, |s| s.solid_angle() * s.radiance.integral())
+            }
+            Background::Stars(field) => field.radiant_integral(),
+        }
+    }
+
     /// A direction for next-event estimation towards the background, from
     /// `u` ∈ [0, 1)², and its solid-angle density (sr⁻¹,
     /// [`Background::direction_pdf`]): uniform over the sphere, except under

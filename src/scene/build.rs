@@ -176,12 +176,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             c.radius = auto_caustic_radius(&accel);
         }
     }
-    let emitters = Emitters {
-        lights: (0..lights.len() as u32)
-            .filter(|&k| !lights[k as usize].is_ambient())
-            .collect(),
-        background: !background.is_black(),
-    };
+    let emitters = Emitters::new(&lights, &background, &SceneSphere::around(&accel.bounds()));
     Ok(Scene {
         settings,
         camera,
@@ -398,6 +393,7 @@ fn render_settings(r: &RenderDef, ctx: &Context, path: &KeyPath) -> Result<Rende
     let light_sampler = match r.path.light_sampler {
         LightSamplerDef::All => LightSampler::All,
         LightSamplerDef::Uniform => LightSampler::Uniform,
+        LightSamplerDef::Power => LightSampler::Power,
     };
     let rr_depth = int_in(r.path.rr_depth, 1, 1024, &path.key("path").key("rr_depth"))?;
     Ok(RenderSettings {

@@ -88,7 +88,8 @@ pub struct RenderDef {
 #[serde(deny_unknown_fields, default)]
 pub struct PathDef {
     /// `"all"`: a shadow ray to every light and the background at each
-    /// vertex; `"uniform"`: to one of them, chosen uniformly.
+    /// vertex; `"uniform"`: to one of them, chosen uniformly; `"power"`:
+    /// to one, chosen in proportion to its power.
     pub light_sampler: LightSamplerDef,
     /// Russian roulette from the `rr_depth`-th surface vertex on (Mitsuba
     /// 3's `rr_depth`).
@@ -104,7 +105,7 @@ impl Default for PathDef {
     }
 }
 
-/// `light_sampler = "all" | "uniform"`.
+/// `light_sampler = "all" | "uniform" | "power"`.
 #[derive(Debug, Deserialize, Clone, Copy, PartialEq, Eq, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum LightSamplerDef {
@@ -113,6 +114,8 @@ pub enum LightSamplerDef {
     All,
     /// One of them per vertex, each with probability 1/n.
     Uniform,
+    /// One of them per vertex, in proportion to its emitted power.
+    Power,
 }
 
 /// `[render.caustics]`: light that reaches diffuse surfaces through specular

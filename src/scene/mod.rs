@@ -8,6 +8,7 @@
 
 mod background;
 mod build;
+mod emitters;
 mod error;
 pub mod format;
 mod light;
@@ -16,6 +17,7 @@ mod stars;
 
 pub use background::{Background, Sun};
 pub use build::check_resolution;
+pub use emitters::{Emitter, Emitters};
 pub use error::{BuildError, KeyPath, Location, Locator, SceneError, Seg};
 pub use light::{Emission, Light, LightSample, SceneSphere};
 pub use stars::StarField;
@@ -161,23 +163,10 @@ pub enum LightSampler {
     /// divided by that (Mitsuba 3's `path`, pbrt-v4's `uniform` light
     /// sampler): one shadow ray per vertex, however many lights.
     Uniform,
-}
-
-/// The emitters next-event estimation samples, derived from the scene's
-/// lights and background when it is built.
-#[derive(Clone, Debug, Default, PartialEq, Eq)]
-pub struct Emitters {
-    /// Indices in [`Scene::lights`] of every light but the ambient ones.
-    pub lights: Vec<u32>,
-    /// Whether the background gives any light (it is not black everywhere).
-    pub background: bool,
-}
-
-impl Emitters {
-    /// How many emitters there are.
-    pub fn count(&self) -> usize {
-        self.lights.len() + self.background as usize
-    }
+    /// One emitter per vertex, with probability in proportion to its
+    /// emitted power (pbrt-v4's `power` light sampler): one shadow ray per
+    /// vertex, aimed at the brighter emitters more often.
+    Power,
 }
 
 /// The algorithm that turns the scene into an image.

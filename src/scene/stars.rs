@@ -59,6 +59,18 @@ impl StarField {
         2 * self.rows as u64 * self.rows as u64
     }
 
+    /// An estimate of ∫∫ L dω dλ over the sky and 360–830 nm: the stars'
+    /// count times a disc's solid angle times their mean radiance at 555
+    /// nm, brightness × E[f] with E[f] = 1 + ∫₁¹⁰⁰ f^(−3/2) df = 2.8 for the
+    /// capped flux law, times 470 nm (a blackbody of 3000–15000 K scaled at
+    /// 555 nm stays within a factor of two of flat over the range). Only the
+    /// power light sampler uses it, to weigh the stars against the lights.
+    pub fn radiant_integral(&self) -> f64 {
+        let mean_flux = 1.0 + 2.0 * (1.0 - 1.0 / MAX_FLUX_RATIO.sqrt());
+        let disc = 2.0 * PI * (1.0 - self.cos_radius);
+        self.count() as f64 * disc * self.brightness * mean_flux * 470.0
+    }
+
     /// The radiance arriving from −`dir` for a ray along the unit vector
     /// `dir`: a star's blackbody where a star is, zero between them.
     pub fn eval(&self, dir: DVec3, wl: &SampledWavelengths) -> SampledSpectrum {

@@ -384,6 +384,14 @@ impl Spectrum {
         }
     }
 
+    /// ∫ S(λ) dλ over 360–830 nm, by the trapezoid rule at 1 nm, in the
+    /// spectrum's units times nm (for the power of a light).
+    pub fn integral(&self) -> f64 {
+        let values = (0..TABLE_LEN).map(|i| self.eval(TABLE_LAMBDA_MIN_NM + i as f32) as f64);
+        let ends = (self.eval(TABLE_LAMBDA_MIN_NM) + self.eval(TABLE_LAMBDA_MIN_NM + 470.0)) as f64;
+        values.sum::<f64>() - 0.5 * ends
+    }
+
     /// The smallest value over 360–830 nm (at 1 nm steps and table points).
     pub fn min_value(&self) -> f32 {
         self.grid_and_points().fold(f32::INFINITY, f32::min)
