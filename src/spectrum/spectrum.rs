@@ -433,6 +433,23 @@ mod tests {
     use super::*;
 
     #[test]
+    fn the_integral_is_exact_for_constants_and_ramps() {
+        // The trapezoid rule at 1 nm is exact for a spectrum linear between
+        // whole nanometres: a constant 2 over the 470 nm, and a ramp from
+        // 0 at 400 nm to 1 at 500 nm, flat to 830 nm (a table is zero
+        // outside its range): 50 + 330 nm. The ramp's values are f32, a
+        // few 10⁻⁸ each over 431 terms: 10⁻³ is far above that.
+        let constant = Spectrum::constant(2.0).unwrap();
+        assert!((constant.integral() - 940.0).abs() < 1e-9);
+        let ramp = Spectrum::tabulated(vec![400.0, 500.0, 830.0], vec![0.0, 1.0, 1.0]).unwrap();
+        assert!(
+            (ramp.integral() - 380.0).abs() < 1e-3,
+            "{}",
+            ramp.integral()
+        );
+    }
+
+    #[test]
     fn planck_matches_reference_values() {
         // pbrt-v4 `spectrum_test.cpp` (values from an online Planck calculator),
         // W·m⁻²·sr⁻¹·m⁻¹; the printed values have 5–6 significant digits.
