@@ -601,10 +601,10 @@ fn bench_mesh_scaling(args: &BenchArgs) -> Result<(), Failure> {
     // Threads: 16 spp, so that the fixed cost of a render (the pool, the
     // film) is small beside the rendering
     let (mut scene, ..) = scene_with(100_000, args.threads)?;
-    scene.settings.spp = 16;
+    let spp = std::mem::replace(&mut scene.settings.spp, 16);
     let (one, _) = time_render(&scene, Some(1))?;
     let (all, _) = time_render(&scene, args.threads)?;
-    scene.settings.spp = 4;
+    scene.settings.spp = spp;
     println!(
         "bench: bumpy sphere, 10⁵ triangles, 16 spp: 1 thread {one:.3} s, {} {all:.3} s: {:.2}× \
          faster",

@@ -55,10 +55,10 @@ averaged), extrapolated from the error at the race spp with RMSE ∝ 1/√spp;
 and whether the two long renders agree: the mean absolute difference of the
 two, against what noise alone gives (from two seeds of each). For the
 path-traced scenes it also times newton's default estimator (a shadow ray
-to every emitter) and its equal-error time. For the mesh
-scene it also reports newton's scene load + BVH build, and its BVH build
-alone, against Mitsuba's `load_dict` (which reads the mesh and builds its
-BVH in one call, so its build cannot be timed apart).
+to every emitter) and its equal-error time. For the mesh scene it also
+reports newton's scene load + BVH build, and its BVH build alone, against
+Mitsuba's `load_dict` (which reads the mesh and builds its BVH in one call,
+so its build cannot be timed apart).
 """
 
 from __future__ import annotations

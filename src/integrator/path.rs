@@ -11,15 +11,15 @@
 //! - **next-event estimation** on the material's non-delta lobes, to the
 //!   emitters (the lights but the ambient ones, and the background unless
 //!   it is black): with `[render.path] light_sampler = "all"` one shadow
-//!   ray to each of them, with `"uniform"` one to an emitter chosen with
+//!   ray to each of them; with `"uniform"` one to an emitter chosen with
 //!   probability 1/n (Mitsuba 3's `path`, pbrt-v4's `UniformLightSampler`),
 //!   with `"power"` one chosen in proportion to its power (pbrt-v4's
-//!   `PowerLightSampler`), its estimate divided by that probability. Point, spot, beam and directional
-//!   lights are deltas, weight 1; sphere lights are sampled over the cone
-//!   they subtend and the background uniformly over the sphere (a sky's sun
-//!   disc gets half the samples, over its own cone), both
-//!   MIS-weighted against the lobes' pdf, with the choice's probability in
-//!   the light's density on both sides of the heuristic;
+//!   `PowerLightSampler`), its estimate divided by that probability. Point,
+//!   spot, beam and directional lights are deltas, weight 1; sphere lights
+//!   are sampled over the cone they subtend and the background uniformly
+//!   over the sphere (a sky's sun disc gets half the samples, over its own
+//!   cone), both MIS-weighted against the lobes' pdf, with the choice's
+//!   probability in the light's density on both sides of the heuristic;
 //! - **continuation**: a lobe (drawn from the material's lobe pdf), the
 //!   mirror ray or the refracted ray, chosen in proportion to the lobes'
 //!   weight and the mean Fresnel (or thin-film) R and T, the throughput

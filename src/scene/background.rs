@@ -8,6 +8,7 @@
 
 use super::stars::StarField;
 use crate::geometry::sampling::uniform_sphere;
+use crate::geometry::Frame;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use glam::{DVec3, Vec2, Vec3};
 use std::f64::consts::PI;
@@ -44,21 +45,21 @@ impl Sun {
         2.0 * PI * (1.0 - self.cos_radius)
     }
 
-    /// A direction uniform over the disc's cone from `u` ∈ [0, 1)², in f64
-    /// (1 − cos θ = u.x (1 − cos ρ) keeps its precision) about an
-    /// orthonormal basis of the sun's direction (Duff et al. 2017).
+    /// A direction uniform over the disc's cone from `u` ∈ [0, 1)², about
+    /// the sun's [`Frame`]. The polar angle is found in f64, where
+    /// 1 − cos θ = u.x (1 − cos ρ) keeps its digits (1 − cos ρ is 10⁻⁵ for
+    /// the real Sun); the tangential components that carry it are then
+    /// exact to f32's relative precision.
     fn sample(&self, u: Vec2) -> Vec3 {
         let one_minus_cos = u.x as f64 * (1.0 - self.cos_radius);
-        let cos_theta = 1.0 - one_minus_cos;
         let sin_theta = (one_minus_cos * (2.0 - one_minus_cos)).max(0.0).sqrt();
         let phi = 2.0 * PI * u.y as f64;
-        let n = self.direction;
-        let sign = 1f64.copysign(n.z);
-        let a = -1.0 / (sign + n.z);
-        let b = n.x * n.y * a;
-        let t = DVec3::new(1.0 + sign * n.x * n.x * a, sign * b, -sign * n.x);
-        let bt = DVec3::new(b, sign + n.y * n.y * a, -n.y);
-        (sin_theta * (phi.cos() * t + phi.sin() * bt) + cos_theta * n).as_vec3()
+        let local = DVec3::new(
+            sin_theta * phi.cos(),
+            sin_theta * phi.sin(),
+            1.0 - one_minus_cos,
+        );
+        Frame::from_normal(self.direction.as_vec3()).to_world(local.as_vec3())
     }
 }
 
@@ -111,7 +112,6 @@ impl Background {
     /// behind it, a part in 10⁵, is not taken out); for stars an estimate
     /// ([`StarField::radiant_integral`]). For the power light sampler.
     pub fn radiant_integral(&self) -> f64 {
-        use std::f64::consts::PI;
         match self {
             Background::Constant(s) => 4.0 * PI * s.integral(),
             Background::Sky {
