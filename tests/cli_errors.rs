@@ -1202,3 +1202,67 @@ fn a_named_mesh_without_an_area_is_refused() {
         "{first}"
     );
 }
+
+#[test]
+fn a_table_of_the_wrong_type_says_what_is_expected_in_words() {
+    // Not the Rust type behind it ("internally tagged enum ShapeDef")
+    let cases = [
+        (
+            "[[objects]]\nshape = 3\nmaterial = \"red\"",
+            "scene.toml:21:9",
+            "objects[0].shape",
+            "expected a shape table with a type, e.g. { type = \"sphere\"",
+        ),
+        (
+            "[[objects]]\nshape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\n\
+             material = \"red\"\ntransform = { scale = \"2\" }",
+            "scene.toml:23:23",
+            "objects[0].transform.scale",
+            "must be a number (the same scale on every axis) or [sx, sy, sz]",
+        ),
+        (
+            "[[objects]]\nshape = { type = \"sphere\", center = [0, 0, 0], radius = 1 }\n\
+             material = \"red\"\ntransform = { rotate = 30 }",
+            "scene.toml:23:24",
+            "objects[0].transform.rotate",
+            "expected a rotation table { axis = [x, y, z], angle_deg = a }",
+        ),
+    ];
+    for (extra, place, key, message) in cases {
+        let dir = TestDir::new("wrong-type-words");
+        dir.write("scene.toml", &scene_with(extra));
+        scene_error(&dir.render(&[]), place, key, &[message]);
+        let stderr = String::from_utf8_lossy(&dir.render(&[]).stderr).into_owned();
+        assert!(!stderr.contains("Def"), "{stderr}");
+    }
+}
+
+#[test]
+fn numbers_beyond_32_bits_are_named_as_such() {
+    // The renderer computes in f32: 1e39 overflows it, 1e-50 rounds to 0
+    let dir = TestDir::new("f32-range");
+    for (radius, message) in [
+        (
+            "1e39",
+            "must be a finite 32-bit number (at most 3.4028235e38 in magnitude), got 1e39",
+        ),
+        (
+            "1e-50",
+            "must be > 0 as a 32-bit number (at least 1e-45), got 1e-50, which rounds to 0",
+        ),
+    ] {
+        dir.write(
+            "scene.toml",
+            &object(
+                &format!("type = \"sphere\", center = [0, 0, 0], radius = {radius}"),
+                "red",
+            ),
+        );
+        scene_error(
+            &dir.render(&[]),
+            "scene.toml:21:57",
+            "objects[0].shape.radius",
+            &[message],
+        );
+    }
+}

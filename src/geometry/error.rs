@@ -103,9 +103,9 @@ pub enum GeometryError {
         positions: usize,
     },
     /// A mesh vertex position with a NaN or infinite coordinate.
-    #[error("mesh vertex {index} is not finite")]
+    #[error("vertex {} is not finite (counting from 1)", index + 1)]
     MeshNonFiniteVertex {
-        /// The vertex number.
+        /// The vertex's index in the list, from 0.
         index: usize,
     },
     /// A mesh with more vertices than a `u32` index can address.

@@ -134,7 +134,7 @@ fn check_lengths(what: &str, a: usize, b: usize) -> Result<(), SpectrumError> {
     if a == b {
         Ok(())
     } else {
-        Err(SpectrumError::BadTable(format!(
+        Err(SpectrumError::BadFormula(format!(
             "{what}: {a} and {b} coefficients do not pair up"
         )))
     }
@@ -155,7 +155,7 @@ impl Ior {
     /// Cauchy's n = c₀ + c₁/λ² + c₂/λ⁴ + … (λ in µm), at least one coefficient.
     pub fn cauchy(coefficients: Vec<f64>) -> Result<Self, SpectrumError> {
         if coefficients.is_empty() {
-            return Err(SpectrumError::BadTable(
+            return Err(SpectrumError::BadFormula(
                 "Cauchy needs at least one coefficient".into(),
             ));
         }

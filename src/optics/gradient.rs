@@ -503,6 +503,11 @@ pub fn trace_adaptive(
             p4 += h * B4[stage] * kp[stage];
         }
         let error = (p5 - p4).length();
+        // The error estimate cannot fall below the rounding of the position
+        // itself: a tolerance under a few dozen ulps of |p| (1.5e-14 m at
+        // 1 m, 1.5e-8 m at 1000 km) is met at that floor instead, or the
+        // steps would shrink to nothing chasing rounding noise
+        let tol = tol.max(64.0 * f64::EPSILON * p.abs().max_element());
         if error <= tol || h < 1e-9 {
             let from = RayState {
                 p,

@@ -254,13 +254,37 @@ fn positive_f64(v: f64, path: &KeyPath) -> Result<f64> {
     if finite_f64(v, path)? > 0.0 {
         Ok(v)
     } else {
-        Err(BuildError::new(path, format!("must be > 0, got {v}")))
+        Err(BuildError::new(
+            path,
+            format!("must be > 0, got {}", shown(v)),
+        ))
     }
 }
 
+/// `v` as it reads best in a message: in exponent form when very large or
+/// very small (`1e39`, not forty digits).
+fn shown(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && !(1e-4..1e9).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// `v` as the f32 the renderer computes in, if it is finite there (its
+/// magnitude at most 3.4e38).
 fn finite(v: f64, path: &KeyPath) -> Result<f32> {
     if v.is_finite() && v.abs() <= f32::MAX as f64 {
         Ok(v as f32)
+    } else if v.is_finite() {
+        Err(BuildError::new(
+            path,
+            format!(
+                "must be a finite 32-bit number (at most {:e} in magnitude), got {}",
+                f32::MAX,
+                shown(v)
+            ),
+        ))
     } else {
         Err(BuildError::new(
             path,
@@ -269,10 +293,20 @@ fn finite(v: f64, path: &KeyPath) -> Result<f32> {
     }
 }
 
+/// `v` as an f32 > 0.
 fn positive(v: f64, path: &KeyPath) -> Result<f32> {
     let x = finite(v, path)?;
     if x > 0.0 {
         Ok(x)
+    } else if v > 0.0 {
+        Err(BuildError::new(
+            path,
+            format!(
+                "must be > 0 as a 32-bit number (at least {:e}), got {}, which rounds to 0",
+                f32::from_bits(1),
+                shown(v)
+            ),
+        ))
     } else {
         Err(BuildError::new(path, format!("must be > 0, got {v}")))
     }
@@ -633,6 +667,12 @@ fn spectrum(def: &SpectrumDef, role: Role, ctx: &Context, path: &KeyPath) -> Res
 /// in the working directory.
 fn spectrum_file(file: &str, ctx: &Context, path: &KeyPath) -> Result<Spectrum> {
     let candidates = [ctx.base_dir.join(file), PathBuf::from("spectra").join(file)];
+    if let Some(folder) = candidates.iter().find(|p| p.is_dir()) {
+        return Err(BuildError::new(
+            path,
+            format!("{} is a folder, not a spectrum file", folder.display()),
+        ));
+    }
     let found = candidates.iter().find(|p| p.is_file()).ok_or_else(|| {
         BuildError::new(
             path,
@@ -1004,13 +1044,17 @@ fn shape(s: &ShapeDef, xf: &Transform, ctx: &Context, path: &KeyPath) -> Result<
             let full = ctx.base_dir.join(file);
             let mesh = geometry::load_obj(&full)
                 .map_err(|e| BuildError::new(&path.key("path"), e.to_string()))?;
-            mesh.triangles(xf).map_err(err)?
+            mesh.triangles(xf).map_err(|e| {
+                BuildError::new(&path.key("path"), format!("{}: {e}", full.display()))
+            })?
         }
         ShapeDef::Ply { path: file } => {
             let full = ctx.base_dir.join(file);
             let mesh = geometry::load_ply(&full)
                 .map_err(|e| BuildError::new(&path.key("path"), e.to_string()))?;
-            mesh.triangles(xf).map_err(err)?
+            mesh.triangles(xf).map_err(|e| {
+                BuildError::new(&path.key("path"), format!("{}: {e}", full.display()))
+            })?
         }
         // Placed by the objects loop, which never asks for one here
         ShapeDef::Instance { .. } => {

@@ -20,6 +20,9 @@ pub type Vec3Def = [f64; 3];
 /// The whole file.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(
+    expecting = "a scene: a TOML table of [render], [camera], [materials.*], [[lights]], [[objects]], …"
+)]
 pub struct SceneFile {
     /// `[render]`: image size, samples, recursion depth and film settings.
     #[serde(default)]
@@ -52,6 +55,7 @@ pub struct SceneFile {
 /// `[render]`. Integers are read wide and range-checked when the scene is built.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
+#[serde(expecting = "a [render] table")]
 pub struct RenderDef {
     /// Image width, pixels.
     pub width: i64,
@@ -86,6 +90,7 @@ pub struct RenderDef {
 /// starts.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
+#[serde(expecting = "a [render.path] table")]
 pub struct PathDef {
     /// `"all"`: a shadow ray to every light and the background at each
     /// vertex; `"uniform"`: to one of them, chosen uniformly; `"power"`:
@@ -122,6 +127,7 @@ pub enum LightSamplerDef {
 /// ones, by progressive photon mapping (one photon pass per sample).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
+#[serde(expecting = "a [render.caustics] table")]
 pub struct CausticsDef {
     /// Turns the photon passes on.
     pub enabled: bool,
@@ -153,6 +159,7 @@ impl Default for CausticsDef {
 /// ambient rule, shadows through transparent objects and termination.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields, default)]
+#[serde(expecting = "a [render.whitted] table")]
 pub struct WhittedDef {
     /// Scale on every k_a term.
     pub ka: f64,
@@ -346,6 +353,7 @@ impl<'de> Deserialize<'de> for ObserverDef {
 /// `filter = { type = ... }`.
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(expecting = "a filter table with a type, e.g. { type = \"gaussian\", sigma_px = 0.5 }")]
 pub enum FilterDef {
     /// Box filter of half-width `radius_px` pixels.
     Box {
@@ -386,6 +394,9 @@ fn y_up() -> Vec3Def {
 /// `[camera]`.
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    expecting = "a camera table with a type, e.g. { type = \"perspective\", position = [0, 1, 5], look_at = [0, 0, 0], fov_deg = 40 }"
+)]
 pub enum CameraDef {
     /// A pinhole camera.
     Perspective {
@@ -416,6 +427,7 @@ pub enum CameraDef {
 /// `[background]`: a constant spectrum, or a simple sky.
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a [background] table")]
 pub struct BackgroundDef {
     /// `"constant"` (the default), `"sky"` or `"stars"`.
     #[serde(rename = "type", default)]
@@ -443,6 +455,7 @@ pub struct BackgroundDef {
 /// `sun = { ... }` of a sky: a disc of uniform radiance.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a sun table { direction, radius_deg, spectrum }")]
 pub struct SunDef {
     /// Direction towards the sun's centre.
     pub direction: Vec3Def,
@@ -470,6 +483,7 @@ pub enum BackgroundKind {
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(expecting = "a material table with a type, e.g. { type = \"diffuse\", reflectance = 0.5 }")]
 pub enum MaterialDef {
     /// Lambertian.
     Diffuse {
@@ -549,6 +563,7 @@ pub enum MaterialDef {
 /// One layer of a `coated` material's stack.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a layer table { ior, k, thickness }")]
 pub struct LayerDef {
     /// Index n(λ) of the layer.
     pub ior: IorDef,
@@ -573,6 +588,7 @@ pub enum ThicknessDef {
 /// optional `swirl` and `black_film`.
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(expecting = "a thickness table with a type")]
 pub enum ThicknessTable {
     /// `{ type = "constant", thickness_nm = 300 }`.
     Constant {
@@ -626,6 +642,7 @@ pub enum ThicknessTable {
 /// `swirl = { amplitude_nm, scale_m, seed, octaves, warp }`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a swirl table")]
 pub struct SwirlDef {
     /// Peak deviation, nm.
     pub amplitude_nm: f64,
@@ -642,6 +659,7 @@ pub struct SwirlDef {
 /// `black_film = { threshold_nm, thickness_nm }`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a black-film table")]
 pub struct BlackFilmDef {
     /// Below this thickness the film is black, nm.
     pub threshold_nm: Option<f64>,
@@ -684,6 +702,7 @@ impl<'de> Deserialize<'de> for ThicknessDef {
 /// `checker = { size = 1.0, reflectance = 0.1 }`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a checker table { reflectance, size }")]
 pub struct CheckerDef {
     /// Side of a square in (u, v) units (metres on planes).
     pub size: Option<f64>,
@@ -703,6 +722,7 @@ pub enum IorDef {
 /// The dispersion models of an `ior` key (`optics::dispersion`).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(expecting = "an index table with a type, e.g. { type = \"named\", name = \"N-BK7\" }")]
 pub enum IorTable {
     /// `{ type = "constant", value = 1.5 }`.
     Constant {
@@ -794,6 +814,9 @@ pub enum FresnelDef {
 /// `[[lights]]`.
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    expecting = "a light table with a type, e.g. { type = \"point\", position = [0, 4, 0], spectrum = 10 }"
+)]
 pub enum LightDef {
     /// Isotropic point light; `spectrum` is radiant intensity, W·sr⁻¹·nm⁻¹.
     Point {
@@ -854,6 +877,7 @@ pub enum LightDef {
 /// `[[objects]]`: a shape, the name of its material, and a transform.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "an object table { shape, material, transform }")]
 pub struct ObjectDef {
     /// The geometry.
     pub shape: ShapeDef,
@@ -866,6 +890,9 @@ pub struct ObjectDef {
 /// `shape = { type = ... }`.
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    expecting = "a shape table with a type, e.g. { type = \"sphere\", center = [0, 0, 0], radius = 1 }"
+)]
 pub enum ShapeDef {
     /// Sphere.
     Sphere {
@@ -939,6 +966,7 @@ pub enum ShapeDef {
 /// `transform = { ... }`: scale, then rotate, then translate.
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a transform table { scale, rotate, translate }")]
 pub struct TransformDef {
     /// Scale: a number (uniform) or `[sx, sy, sz]`.
     pub scale: Option<ScaleDef>,
@@ -951,6 +979,7 @@ pub struct TransformDef {
 /// A uniform or per-axis scale.
 #[derive(Debug, Deserialize)]
 #[serde(untagged)]
+#[serde(expecting = "must be a number (the same scale on every axis) or [sx, sy, sz]")]
 pub enum ScaleDef {
     /// The same factor on every axis.
     Uniform(f64),
@@ -961,6 +990,7 @@ pub enum ScaleDef {
 /// Axis–angle rotation.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a rotation table { axis = [x, y, z], angle_deg = a }")]
 pub struct RotateDef {
     /// Rotation axis (any length > 0).
     pub axis: Vec3Def,
@@ -981,6 +1011,9 @@ pub enum SpectrumDef {
 /// The table forms of a spectrum (DESIGN.md §4), each with an optional `scale`.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(
+    expecting = "a spectrum table with a type, e.g. { type = \"blackbody\", temperature_k = 5500 }"
+)]
 pub enum SpectrumTable {
     /// `{ type = "constant", value = 0.5 }`.
     Constant {

@@ -48,6 +48,9 @@ pub enum SpectrumError {
     /// A tabulated spectrum whose columns do not fit together.
     #[error("tabulated spectrum: {0}")]
     BadTable(String),
+    /// A dispersion formula whose coefficients do not fit together.
+    #[error("{0}")]
+    BadFormula(String),
 }
 
 /// Planck's constant h, J·s (CODATA 2018, exact).

@@ -52,6 +52,19 @@ fn an_adaptive_ray_follows_the_exact_parabola() {
 }
 
 #[test]
+fn a_tolerance_below_rounding_still_ends_the_ray() {
+    // 1e-30 m per step is far below what f64 positions resolve: the error
+    // estimate stalls at the rounding of the position, where the controller
+    // used to shrink the step to nothing (a ray of 10 km then never ended).
+    // With the tolerance held at 64 ulps of |p|, the ray ends in a few
+    // thousand steps, as at a tolerance of 1e-13 m (step ∝ tol^(1/5))
+    let (profile, ..) = road();
+    let (end, stats) = trace_adaptive(&profile, launch(0.5), 10_000.0, 1e-30, |_, _| true);
+    assert!(stats.accepted + stats.rejected < 100_000, "{stats:?}");
+    assert!(end.p.x > 9_000.0, "{:?}", end.p);
+}
+
+#[test]
 fn the_adaptive_ray_converges_as_its_tolerance_shrinks() {
     // A thin layer of steep gradient (no closed form): n falls with
     // height by 1.9e-4 per metre at the ground, decaying over 1.5 m; a

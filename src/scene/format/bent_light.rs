@@ -9,6 +9,7 @@ use serde::Deserialize;
 /// height, and rays outside objects follow the ray equation.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "an [atmosphere] table")]
 pub struct AtmosphereDef {
     /// n(y).
     pub profile: ProfileDef,
@@ -32,6 +33,7 @@ pub struct AtmosphereDef {
 /// `profile = { type = ... }`: n as a function of the height y.
 #[derive(Debug, Deserialize)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
+#[serde(expecting = "an index profile table with a type")]
 pub enum ProfileDef {
     /// n = n0 + gradient_per_m (y − y0_m).
     Linear {
@@ -107,6 +109,7 @@ pub enum AirPresetDef {
 /// `[black_hole]`.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a [black_hole] table")]
 pub struct BlackHoleDef {
     /// Centre, m (default the origin).
     pub center: Option<Vec3Def>,
@@ -123,6 +126,7 @@ pub struct BlackHoleDef {
 /// `[black_hole.disk]`: a thin blackbody disk in circular orbits.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
+#[serde(expecting = "a disk table")]
 pub struct DiskDef {
     /// Inner radius, m (default 3 r_s, the innermost stable orbit).
     pub inner_radius_m: Option<f64>,
