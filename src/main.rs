@@ -1,11 +1,13 @@
 //! The `newton` command line: parse arguments, call the library, print the
 //! outcome, choose the exit code (DESIGN.md §5). Nothing else lives here.
 //!
-//! Exit codes: 0 success, 1 render or I/O failure, 2 usage or scene error.
+//! Exit codes: 0 success, 1 render or I/O failure, 2 usage or scene error
+//! (an output path that cannot be written is found before any work, and is a
+//! usage error).
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
-use newton::film::{write_exr, write_png, write_spectral_exr, SpectralBins};
+use newton::film::{probe, stage_exr, stage_png, stage_spectral_exr, SpectralBins, Target};
 use newton::integrator::{render, render_spectral, RenderStats};
 use newton::material::{Dielectric, FresnelModel, Material};
 use newton::optics::Ior;
@@ -83,7 +85,7 @@ enum SpectralCommand {
         #[arg(long, value_enum, default_value_t = ObserverArg::O1931)]
         observer: ObserverArg,
         /// Exposure of the PNG, stops.
-        #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+        #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
         exposure: f32,
     },
 }
@@ -123,14 +125,24 @@ struct RenderArgs {
     #[arg(long)]
     spectral_exr: Option<PathBuf>,
     /// Number of wavelength bins of the spectral EXR.
-    #[arg(long, default_value_t = 80, requires = "spectral_exr",
+    #[arg(long, allow_negative_numbers = true, default_value_t = 80, requires = "spectral_exr",
           value_parser = clap::value_parser!(u32).range(1..=470))]
     spectral_bins: u32,
     /// Lower edge of the spectral EXR's first bin, nm (360–830).
-    #[arg(long, default_value_t = 380.0, requires = "spectral_exr")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        default_value_t = 380.0,
+        requires = "spectral_exr"
+    )]
     lambda_min: f32,
     /// Upper edge of the spectral EXR's last bin, nm (360–830).
-    #[arg(long, default_value_t = 780.0, requires = "spectral_exr")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        default_value_t = 780.0,
+        requires = "spectral_exr"
+    )]
     lambda_max: f32,
     #[command(flatten)]
     overrides: Overrides,
@@ -143,41 +155,41 @@ struct RenderArgs {
 #[derive(Args)]
 struct Overrides {
     /// Samples per pixel.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=MAX_SPP as i64))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=MAX_SPP as i64))]
     spp: Option<u32>,
     /// Image width, pixels.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     width: Option<u32>,
     /// Image height, pixels.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..))]
     height: Option<u32>,
     /// Seed of the random sequences.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     seed: Option<u64>,
     /// Maximum depth of the ray tree.
-    #[arg(long, value_parser = clap::value_parser!(u32).range(0..=1024))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(0..=1024))]
     max_depth: Option<u32>,
     /// Worker threads (default: one per core).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=1024))]
     threads: Option<u32>,
 }
 
 #[derive(Args)]
 struct BenchArgs {
     /// Image width, pixels.
-    #[arg(long, default_value_t = 320, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 320, value_parser = clap::value_parser!(u32).range(1..=4096))]
     width: u32,
     /// Image height, pixels.
-    #[arg(long, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 200, value_parser = clap::value_parser!(u32).range(1..=4096))]
     height: u32,
     /// Samples per pixel.
-    #[arg(long, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 16, value_parser = clap::value_parser!(u32).range(1..=4096))]
     spp: u32,
     /// Timed runs; the median is reported.
-    #[arg(long, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=100))]
     runs: u32,
     /// Worker threads (default: one per core).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    #[arg(long, allow_negative_numbers = true, value_parser = clap::value_parser!(u32).range(1..=1024))]
     threads: Option<u32>,
 }
 
@@ -247,7 +259,13 @@ fn run_spectral(cmd: SpectralCommand) -> Result<(), Failure> {
             observer,
             exposure,
         } => {
-            check_output(&output)?;
+            if !exposure.is_finite() {
+                return Err(Failure::usage(format!(
+                    "--exposure: must be a finite number of stops, got {exposure}"
+                )));
+            }
+            check_output("-o", &output, "png")?;
+            check_distinct(&[("-o", &output)], Some(("the input", &file)))?;
             let image = read(&file)?;
             let illuminant = illuminant.map(|i| match i {
                 IlluminantArg::E => Illuminant::E,
@@ -322,26 +340,59 @@ fn progress_bar(total_samples: u64, quiet: bool) -> ProgressBar {
     bar
 }
 
-/// Fails before rendering if an output could not be written: its folder is
-/// missing or it names a folder. (The write itself is atomic, so a failure
-/// after rendering still leaves nothing behind.)
-fn check_output(path: &Path) -> Result<(), Failure> {
-    let parent = match path.parent() {
+/// Fails before any work if the output `path` given with `flag` could not
+/// be written (a usage error, exit 2): its folder is missing, it names a
+/// folder, the folder is read-only, or a file's name does not end in
+/// `.<extension>` (a device or pipe such as `/dev/stdout` takes any name).
+/// (The write itself is atomic, so a failure after rendering still leaves
+/// nothing behind.)
+fn check_output(flag: &str, path: &Path, extension: &str) -> Result<(), Failure> {
+    let target = probe(path).map_err(|e| Failure::usage(format!("{flag}: {e}")))?;
+    let named = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case(extension));
+    if matches!(target, Target::File(_)) && !named {
+        return Err(Failure::usage(format!(
+            "{flag} {}: the file name must end in .{extension}",
+            path.display()
+        )));
+    }
+    Ok(())
+}
+
+/// The file `path` names, for telling whether two paths are the same file:
+/// canonical (links resolved) where it exists, else its folder's canonical
+/// path joined with its name.
+fn file_identity(path: &Path) -> PathBuf {
+    if let Ok(p) = std::fs::canonicalize(path) {
+        return p;
+    }
+    let folder = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
     };
-    if !parent.is_dir() {
-        return Err(Failure::runtime(format!(
-            "cannot write {}: the folder {} does not exist",
-            path.display(),
-            parent.display()
-        )));
+    match (std::fs::canonicalize(folder), path.file_name()) {
+        (Ok(f), Some(name)) => f.join(name),
+        _ => path.to_path_buf(),
     }
-    if path.is_dir() {
-        return Err(Failure::runtime(format!(
-            "cannot write {}: it is a folder",
-            path.display()
-        )));
+}
+
+/// Fails (exit 2) if two of `outputs` (flag, path) are the same file, or one
+/// of them is the input `input` (flag or description, path): one would
+/// overwrite the other.
+fn check_distinct(outputs: &[(&str, &Path)], input: Option<(&str, &Path)>) -> Result<(), Failure> {
+    for (i, &(flag, path)) in outputs.iter().enumerate() {
+        let id = file_identity(path);
+        let earlier = outputs[..i].iter().copied().chain(input);
+        for (other, other_path) in earlier {
+            if file_identity(other_path) == id {
+                return Err(Failure::usage(format!(
+                    "{flag} {}: the same file as {other} {}",
+                    path.display(),
+                    other_path.display()
+                )));
+            }
+        }
     }
     Ok(())
 }
@@ -356,10 +407,18 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
         }
     }
     apply(&mut scene, &args.overrides)?;
-    check_output(&args.output)?;
-    for path in [&args.exr, &args.spectral_exr].into_iter().flatten() {
-        check_output(path)?;
+    let mut outputs = vec![("-o", args.output.as_path(), "png")];
+    outputs.extend(args.exr.as_deref().map(|p| ("--exr", p, "exr")));
+    outputs.extend(
+        args.spectral_exr
+            .as_deref()
+            .map(|p| ("--spectral-exr", p, "exr")),
+    );
+    for &(flag, path, extension) in &outputs {
+        check_output(flag, path, extension)?;
     }
+    let named: Vec<(&str, &Path)> = outputs.iter().map(|&(f, p, _)| (f, p)).collect();
+    check_distinct(&named, args.scene.as_deref().map(|p| ("the scene", p)))?;
     let bins = match &args.spectral_exr {
         Some(_) => Some(
             SpectralBins::new(args.lambda_min, args.lambda_max, args.spectral_bins).map_err(
@@ -387,17 +446,26 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
         None => Vec::new(),
     };
     drop(film);
-    write_png(&args.output, s.width, s.height, &rgb, s.exposure).map_err(Failure::runtime)?;
+    // Every output is written beside its target first and put in place only
+    // when all of them are written: a failure leaves every target as it was
+    let mut staged =
+        vec![stage_png(&args.output, s.width, s.height, &rgb, s.exposure)
+            .map_err(Failure::runtime)?];
     if let Some(exr) = &args.exr {
-        write_exr(exr, s.width, s.height, &rgb).map_err(Failure::runtime)?;
+        staged.push(stage_exr(exr, s.width, s.height, &rgb).map_err(Failure::runtime)?);
     }
     if let (Some(path), Some(spectral)) = (&args.spectral_exr, spectral) {
         let bins = spectral.bins();
         let radiance = spectral.into_radiance(&weights).map_err(Failure::runtime)?;
         drop(weights);
         // The preview is the last use of the RGB image: the writer takes it
-        write_spectral_exr(path, s.width, s.height, bins, radiance, rgb)
-            .map_err(Failure::runtime)?;
+        staged.push(
+            stage_spectral_exr(path, s.width, s.height, bins, radiance, rgb)
+                .map_err(Failure::runtime)?,
+        );
+    }
+    for output in staged {
+        output.commit().map_err(Failure::runtime)?;
     }
     if !args.quiet {
         let mut outputs = args.output.display().to_string();
@@ -767,6 +835,13 @@ fn bench_caustics(args: &BenchArgs) -> Result<(), Failure> {
     let lit: Vec<usize> = (0..reference.len())
         .filter(|&i| (0..3).any(|c| (reference[i][c] - without[i][c]).abs() > 1e-3))
         .collect();
+    if lit.is_empty() {
+        println!(
+            "bench: {name}: no pixel is lit by the caustic at {}×{}, so its error is not measured",
+            dark.settings.width, dark.settings.height
+        );
+        return Ok(());
+    }
     let pick = |img: &[[f32; 3]]| -> Vec<[f32; 3]> { lit.iter().map(|&i| img[i]).collect() };
     let reference = pick(&reference);
     let mut points = Vec::new();
@@ -830,6 +905,11 @@ fn bench_dispersion(args: &BenchArgs) -> Result<(), Failure> {
             results.push((error, seconds));
         }
         let ((e_split, t_split), (e_term, t_term)) = (results[0], results[1]);
+        if e_split == 0.0 {
+            // A render too small to show the dispersion: nothing to compare
+            println!("bench: {name}: both modes are exact at this size");
+            continue;
+        }
         println!(
             "bench: {name}, at equal time terminate's error would be {:.4} against split's \
              {e_split:.4} ({:.2}× split's)",

@@ -1,10 +1,10 @@
 //! Bad input given to the real `newton` binary (DESIGN.md §4, §5, §7).
 //!
 //! Each case writes a tiny scene into a fresh temporary folder, runs the binary
-//! there, and checks that it exits with code 2 (1 for an output that cannot be
-//! written) and prints one `error: ...` message, never a panic, that names the
-//! file, the line and column where known, the key and the valid choices. A
-//! scene error may be followed by the three lines of its excerpt and caret.
+//! there, and checks that it exits with code 2 and prints one `error: ...`
+//! message, never a panic, that names the file, the line and column where
+//! known, the key and the valid choices. A scene error may be followed by the
+//! three lines of its excerpt and caret.
 
 use std::fs;
 use std::path::PathBuf;
@@ -491,6 +491,29 @@ fn zero_spp_on_the_command_line() {
 }
 
 #[test]
+fn negative_numbers_on_the_command_line_name_their_flag() {
+    // Not "unexpected argument '-1'": the value is the flag's, and wrong
+    let dir = TestDir::new("cli-negative");
+    dir.write("scene.toml", &scene_with(""));
+    usage_error(
+        &dir.render(&["--spp", "-1"]),
+        "--spp",
+        &["'-1'", "1..=16777216"],
+    );
+    usage_error(
+        &dir.render(&["--max-depth", "-3"]),
+        "--max-depth",
+        &["'-3'"],
+    );
+    let out = dir.render(&["--spectral-exr", "s.exr", "--lambda-min", "-inf"]);
+    let first = one_error(&out, 2);
+    assert!(
+        first.contains("--lambda-min") && first.contains("-inf"),
+        "{first}"
+    );
+}
+
+#[test]
 fn zero_width_on_the_command_line() {
     let dir = TestDir::new("cli-width");
     dir.write("scene.toml", &scene_with(""));
@@ -726,13 +749,75 @@ fn output_in_a_missing_folder_fails_and_leaves_nothing() {
         "no-such-folder/out.png",
         "--quiet",
     ]);
-    let first = one_error(&out, 1);
+    let first = one_error(&out, 2);
     assert!(
-        first.starts_with("error: cannot write no-such-folder/out.png: "),
+        first.starts_with("error: -o: cannot write no-such-folder/out.png: the folder"),
         "{first}"
     );
     // Neither the image nor its temporary file, here or anywhere else.
     assert_eq!(dir.entries(), ["scene.toml"]);
+}
+
+#[test]
+fn outputs_that_cannot_be_written_fail_before_the_render_and_touch_nothing() {
+    let dir = TestDir::new("bad-outputs");
+    dir.write("scene.toml", &object(SPHERE, "red"));
+    dir.write("out.png", "earlier image");
+    // Each case: the extra arguments, and what the message must say
+    let cases: [(&[&str], &str); 5] = [
+        // A bad second output must not cost the first one
+        (
+            &["--exr", "scene.toml/x.exr"],
+            "error: --exr: cannot write scene.toml/x.exr: scene.toml is not a folder",
+        ),
+        (
+            &["--exr", "."],
+            "error: --exr: cannot write .: it is a folder",
+        ),
+        // A name that does not match the format, such as the scene itself
+        (
+            &["-o", "scene.toml"],
+            "error: -o scene.toml: the file name must end in .png",
+        ),
+        (
+            &["--exr", "out.png"],
+            "error: --exr out.png: the file name must end in .exr",
+        ),
+        (
+            &["--exr", "x.exr", "--spectral-exr", "./x.exr"],
+            "error: --spectral-exr ./x.exr: the same file as --exr x.exr",
+        ),
+    ];
+    for (args, message) in cases {
+        let mut all = vec!["render", "scene.toml", "--quiet"];
+        if !args.contains(&"-o") {
+            all.extend(["-o", "out.png"]);
+        }
+        all.extend_from_slice(args);
+        let out = dir.newton(&all);
+        let first = one_error(&out, 2);
+        assert!(first.starts_with(message), "{args:?}: {first}");
+        assert_eq!(fs::read(dir.0.join("out.png")).unwrap(), b"earlier image");
+        assert_eq!(
+            fs::read_to_string(dir.0.join("scene.toml")).unwrap(),
+            object(SPHERE, "red")
+        );
+        assert_eq!(dir.entries(), ["out.png", "scene.toml"], "{args:?}");
+    }
+}
+
+#[test]
+fn an_image_written_through_a_link_replaces_the_linked_file() {
+    let dir = TestDir::new("linked-out");
+    dir.write("scene.toml", &object(SPHERE, "red"));
+    dir.write("real.png", "earlier image");
+    std::os::unix::fs::symlink("real.png", dir.0.join("link.png")).unwrap();
+    let out = dir.newton(&["render", "scene.toml", "-o", "link.png", "--quiet"]);
+    assert_eq!(out.status.code(), Some(0));
+    let link = fs::symlink_metadata(dir.0.join("link.png")).unwrap();
+    assert!(link.file_type().is_symlink());
+    assert_eq!(&fs::read(dir.0.join("real.png")).unwrap()[1..4], b"PNG");
+    assert_eq!(dir.entries(), ["link.png", "real.png", "scene.toml"]);
 }
 
 // An existing folder that cannot be written to is not tested: the tests may run

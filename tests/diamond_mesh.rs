@@ -411,5 +411,17 @@ fn binary_writes_the_library_mesh_and_a_culet_on_request() {
     let stderr = String::from_utf8_lossy(&run.stderr);
     assert!(stderr.contains("table must be in (0, 1)"), "{stderr}");
     assert!(!bad.exists());
+
+    // An output in a folder that does not exist: a usage error, found first
+    let nowhere = dir.join("no-such-folder").join("d.obj");
+    let run = Command::new(env!("CARGO_BIN_EXE_newton-meshgen"))
+        .args(["brilliant", "-o"])
+        .arg(&nowhere)
+        .output()
+        .unwrap();
+    assert_eq!(run.status.code(), Some(2));
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(stderr.starts_with("error: -o: cannot write "), "{stderr}");
+    assert!(stderr.contains("does not exist"), "{stderr}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

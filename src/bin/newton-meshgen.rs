@@ -16,16 +16,15 @@
 //! interrupted run never leaves a truncated mesh.
 
 use clap::{Args, Parser, Subcommand};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use newton::film::{write_atomically, FilmError};
+use newton::film::{probe, write_atomically, FilmError};
 
 use newton::geometry::brilliant::{BrilliantMesh, BrilliantProportions};
 use newton::geometry::bumpy_sphere::BumpySphere;
 
-/// Write procedural meshes as Wavefront OBJ files.
+/// Write procedural meshes as Wavefront OBJ (or binary PLY) files.
 #[derive(Parser, Debug)]
 #[command(version)]
 struct Cli {
@@ -136,6 +135,15 @@ fn command_line(p: &BrilliantProportions, output: &Path) -> String {
     line
 }
 
+/// Checks before any work that `path` can be written; a usage error (exit 2)
+/// if not: its folder is missing or read-only, or it names a folder.
+fn check_output(path: &Path) -> Result<(), ExitCode> {
+    probe(path).map(drop).map_err(|e| {
+        eprintln!("error: -o: {e}");
+        ExitCode::from(2)
+    })
+}
+
 /// Writes `bytes` to `path` atomically; the exit code of a failure.
 fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), ExitCode> {
     write_atomically(path, |out| {
@@ -151,6 +159,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
         Command::BumpySphere(args) => {
+            if let Err(code) = check_output(&args.output) {
+                return code;
+            }
             let mesh = BumpySphere::new(BumpySphere::rows_for(args.triangles));
             let comment = format!(
                 "A bumpy unit sphere (newton::geometry::bumpy_sphere), {} triangles.\n\
@@ -178,6 +189,9 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Command::Brilliant(args) => {
+            if let Err(code) = check_output(&args.output) {
+                return code;
+            }
             let p = args.proportions();
             let mesh = match BrilliantMesh::new(&p) {
                 Ok(mesh) => mesh,

@@ -10,11 +10,10 @@
 //! rename, so an interrupted run never leaves a truncated table.
 
 use clap::Parser;
-use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use newton::film::{write_atomically, FilmError};
+use newton::film::{probe, write_atomically, FilmError};
 use std::time::Instant;
 
 use newton::spectrum::rgb::RgbToSpectrumTable;
@@ -31,15 +30,20 @@ struct Args {
     #[arg(short, long, default_value = "spectra/srgb_jakob2019.bin")]
     output: PathBuf,
     /// Worker threads (default: all cores).
-    #[arg(long)]
-    threads: Option<usize>,
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    threads: Option<u32>,
 }
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    // The output is checked before the fit, which takes minutes
+    if let Err(e) = probe(&args.output) {
+        eprintln!("error: -o: {e}");
+        return ExitCode::from(2);
+    }
     if let Some(n) = args.threads {
         if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
+            .num_threads(n as usize)
             .build_global()
         {
             eprintln!("error: cannot start {n} threads: {e}");

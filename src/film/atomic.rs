@@ -5,10 +5,20 @@
 //! folder (so the final rename stays on one file system), which is flushed,
 //! synced and then renamed onto the target. On any error, or a panic in the
 //! writer, the temporary file is removed and an existing target is untouched.
+//!
+//! A write is two steps, [`stage`] and [`Staged::commit`], so that a command
+//! writing several files (a PNG and its EXRs) stages them all and puts them
+//! in place only once every one of them has been written: a failure in the
+//! last leaves the earlier targets as they were.
+//!
+//! Targets are resolved as `cp` would: a symbolic link to a file has the
+//! file it points to replaced (the link stays); an existing device or pipe
+//! (`/dev/stdout`, a named pipe) cannot be replaced and is written in place,
+//! from a buffer in memory, at the commit; a folder is refused.
 
 use std::ffi::OsString;
 use std::fs::{self, File, OpenOptions};
-use std::io::{self, BufWriter, Write};
+use std::io::{self, BufWriter, Cursor, Seek, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -16,6 +26,12 @@ use super::FilmError;
 
 /// Distinguishes temporary files of concurrent writes within one process.
 static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+
+/// What the encoders write into: seekable, since the OpenEXR encoder writes
+/// its offset table after the blocks.
+pub trait WriteSeek: Write + Seek {}
+
+impl<T: Write + Seek> WriteSeek for T {}
 
 /// Removes the temporary file when dropped, unless it has been renamed.
 struct TempGuard {
@@ -32,73 +48,197 @@ impl Drop for TempGuard {
     }
 }
 
-/// Writes the file at `path` atomically: `write` fills a buffered temporary
-/// file in the same folder, which is then flushed, synced to disk and renamed
-/// onto `path`, replacing any file there.
-///
-/// I/O errors are [`FilmError::Io`] naming `path` (not the temporary file);
-/// errors returned by `write` are passed through unchanged. In every failure
-/// case nothing is left behind and an existing file at `path` is untouched.
-pub fn write_atomically<F>(path: &Path, write: F) -> Result<(), FilmError>
-where
-    F: FnOnce(&mut BufWriter<File>) -> Result<(), FilmError>,
-{
-    let io_err = |error: io::Error| FilmError::io(path, error);
-    let name = path.file_name().ok_or_else(|| {
-        io_err(io::Error::new(
-            io::ErrorKind::InvalidInput,
-            "the path does not name a file",
-        ))
-    })?;
-    let folder = match path.parent() {
+/// Where an output path leads.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Target {
+    /// A regular file, existing or not (through any symbolic links): replaced
+    /// by a rename.
+    File(PathBuf),
+    /// An existing device, pipe or socket: written in place.
+    Stream(PathBuf),
+}
+
+/// The folder a file `path` lies in (`.` for a bare name).
+fn folder_of(path: &Path) -> &Path {
+    match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
-    };
+    }
+}
 
-    // Create a fresh temporary file, never reusing one that exists
-    let (file, mut guard) = loop {
+/// Resolves `path` ([`Target`]); fails on a path that names a folder or no
+/// file, or whose folder is missing or not a folder.
+fn resolve(path: &Path) -> io::Result<Target> {
+    use io::ErrorKind::{NotADirectory, NotFound};
+    let not_a_file = || io::Error::new(io::ErrorKind::InvalidInput, "it is a folder");
+    if path.file_name().is_none() {
+        return Err(not_a_file());
+    }
+    let file = match fs::metadata(path) {
+        Ok(m) if m.is_dir() => return Err(not_a_file()),
+        Ok(m) if m.is_file() => fs::canonicalize(path)?,
+        Ok(_) => return Ok(Target::Stream(path.to_path_buf())),
+        // No file yet (or a link to none: the link is replaced), or a
+        // folder on the way that is not a folder (reported below)
+        Err(e) if matches!(e.kind(), NotFound | NotADirectory) => path.to_path_buf(),
+        Err(e) => return Err(e),
+    };
+    let folder = folder_of(&file);
+    match fs::metadata(folder) {
+        Ok(m) if m.is_dir() => Ok(Target::File(file)),
+        Ok(_) => Err(io::Error::new(
+            io::ErrorKind::NotADirectory,
+            format!("{} is not a folder", folder.display()),
+        )),
+        Err(e) if e.kind() == io::ErrorKind::NotFound => Err(io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("the folder {} does not exist", folder.display()),
+        )),
+        Err(e) => Err(e),
+    }
+}
+
+/// A fresh temporary file beside `file`, never one that exists.
+fn create_temp(file: &Path) -> io::Result<(File, TempGuard)> {
+    let name = file.file_name().unwrap_or_default();
+    loop {
         let mut temp_name = OsString::from(".");
         temp_name.push(name);
         let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
         temp_name.push(format!(".tmp-{}-{n}", std::process::id()));
-        let temp = folder.join(temp_name);
+        let temp = folder_of(file).join(temp_name);
         match OpenOptions::new().write(true).create_new(true).open(&temp) {
-            Ok(file) => {
-                break (
-                    file,
-                    TempGuard {
-                        path: temp,
-                        armed: true,
-                    },
-                );
+            Ok(f) => {
+                let guard = TempGuard {
+                    path: temp,
+                    armed: true,
+                };
+                return Ok((f, guard));
             }
             Err(e) if e.kind() == io::ErrorKind::AlreadyExists => continue,
-            Err(e) => return Err(io_err(e)),
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// Checks, before any work is done, that `path` can be written: resolves it
+/// ([`Target`]) and, for a file, creates and removes a temporary file in its
+/// folder (which finds a read-only or forbidden folder). A device or pipe is
+/// not opened (opening a pipe waits for its reader).
+pub fn probe(path: &Path) -> Result<Target, FilmError> {
+    let io_err = |error: io::Error| FilmError::io(path, error);
+    let target = resolve(path).map_err(io_err)?;
+    if let Target::File(file) = &target {
+        let folder = folder_of(file).display();
+        let (f, guard) = create_temp(file).map_err(|e| {
+            io_err(io::Error::new(
+                e.kind(),
+                format!("cannot create a file in {folder}: {e}"),
+            ))
+        })?;
+        drop(f);
+        drop(guard);
+    }
+    Ok(target)
+}
+
+/// An output written but not yet in place; [`Staged::commit`] puts it
+/// there, and dropping it instead leaves the target untouched and removes
+/// the temporary file.
+#[must_use = "an output is in place only once committed"]
+pub struct Staged {
+    /// The path as given, for messages.
+    path: PathBuf,
+    place: Place,
+}
+
+enum Place {
+    /// A synced temporary file, to be renamed onto `file`.
+    Renamed { temp: TempGuard, file: PathBuf },
+    /// The bytes for a device or pipe.
+    Stream { device: PathBuf, bytes: Vec<u8> },
+}
+
+/// Writes the output for `path` without putting it in place: `write` fills
+/// a buffered temporary file in the target's folder, which is flushed and
+/// synced to disk (for a device or pipe, a buffer in memory).
+///
+/// I/O errors are [`FilmError::Io`] naming `path` (not the temporary file);
+/// errors returned by `write` are passed through unchanged. On failure
+/// nothing is left behind.
+pub fn stage<F>(path: &Path, write: F) -> Result<Staged, FilmError>
+where
+    F: FnOnce(&mut dyn WriteSeek) -> Result<(), FilmError>,
+{
+    let io_err = |error: io::Error| FilmError::io(path, error);
+    let place = match resolve(path).map_err(io_err)? {
+        Target::File(file) => {
+            let (f, temp) = create_temp(&file).map_err(io_err)?;
+            // Write, flush and sync the data before a rename can show them
+            let mut writer = BufWriter::new(f);
+            write(&mut writer)?;
+            writer.flush().map_err(io_err)?;
+            let f = writer.into_inner().map_err(|e| io_err(e.into_error()))?;
+            f.sync_all().map_err(io_err)?;
+            Place::Renamed { temp, file }
+        }
+        Target::Stream(device) => {
+            let mut buffer = Cursor::new(Vec::new());
+            write(&mut buffer)?;
+            Place::Stream {
+                device,
+                bytes: buffer.into_inner(),
+            }
         }
     };
+    Ok(Staged {
+        path: path.to_path_buf(),
+        place,
+    })
+}
 
-    // Write, flush and sync the data before the rename makes them visible
-    let mut writer = BufWriter::new(file);
-    write(&mut writer)?;
-    writer.flush().map_err(io_err)?;
-    let file = writer.into_inner().map_err(|e| io_err(e.into_error()))?;
-    file.sync_all().map_err(io_err)?;
-    drop(file);
-    fs::rename(&guard.path, path).map_err(io_err)?;
-    guard.armed = false;
-
-    // Persist the rename itself; the data are already safe, so this is best effort
-    #[cfg(unix)]
-    if let Ok(dir) = File::open(folder) {
-        let _ = dir.sync_all();
+impl Staged {
+    /// Puts the output in place: renames the temporary file onto the target,
+    /// replacing any file there, or writes the bytes to the device.
+    pub fn commit(self) -> Result<(), FilmError> {
+        let io_err = |error: io::Error| FilmError::io(&self.path, error);
+        match self.place {
+            Place::Renamed { mut temp, file } => {
+                fs::rename(&temp.path, &file).map_err(io_err)?;
+                temp.armed = false;
+                // Persist the rename itself; the data are already safe, so
+                // this is best effort
+                #[cfg(unix)]
+                if let Ok(dir) = File::open(folder_of(&file)) {
+                    let _ = dir.sync_all();
+                }
+                Ok(())
+            }
+            Place::Stream { device, bytes } => {
+                let mut out = OpenOptions::new()
+                    .write(true)
+                    .open(&device)
+                    .map_err(io_err)?;
+                out.write_all(&bytes).map_err(io_err)?;
+                out.flush().map_err(io_err)
+            }
+        }
     }
-    Ok(())
+}
+
+/// Writes the file at `path` atomically: [`stage`], then
+/// [`Staged::commit`]. In every failure case nothing is left behind and an
+/// existing file at `path` is untouched.
+pub fn write_atomically<F>(path: &Path, write: F) -> Result<(), FilmError>
+where
+    F: FnOnce(&mut dyn WriteSeek) -> Result<(), FilmError>,
+{
+    stage(path, write)?.commit()
 }
 
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use std::io::Write;
 
     /// A fresh, empty folder under the system temporary folder; removed on drop.
     pub(crate) struct TestDir(pub PathBuf);
@@ -183,6 +323,84 @@ pub(crate) mod tests {
         });
         assert!(result.is_err());
         assert!(dir.entries().is_empty());
+    }
+
+    #[test]
+    fn staged_outputs_are_in_place_only_once_committed() {
+        let dir = TestDir::new("atomic-staged");
+        let (a, b) = (dir.0.join("a.png"), dir.0.join("b.exr"));
+        fs::write(&a, b"old a").unwrap();
+        let write = |bytes: &'static [u8]| {
+            move |w: &mut dyn WriteSeek| w.write_all(bytes).map_err(|e| FilmError::io("x", e))
+        };
+        let first = stage(&a, write(b"new a")).unwrap();
+        let second = stage(&b, write(b"new b")).unwrap();
+        // Written beside the targets, not yet on them
+        assert_eq!(fs::read(&a).unwrap(), b"old a");
+        assert!(!b.exists());
+        assert_eq!(dir.entries().len(), 3);
+        first.commit().unwrap();
+        second.commit().unwrap();
+        assert_eq!(fs::read(&a).unwrap(), b"new a");
+        assert_eq!(fs::read(&b).unwrap(), b"new b");
+        // An output dropped uncommitted (a later one failed) changes nothing
+        let dropped = stage(&a, write(b"newer a")).unwrap();
+        drop(dropped);
+        assert_eq!(fs::read(&a).unwrap(), b"new a");
+        assert_eq!(dir.entries(), ["a.png", "b.exr"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_keeps_pointing_at_the_replaced_file() {
+        let dir = TestDir::new("atomic-link");
+        let (real, link) = (dir.0.join("real.png"), dir.0.join("link.png"));
+        fs::write(&real, b"old").unwrap();
+        std::os::unix::fs::symlink("real.png", &link).unwrap();
+        assert_eq!(
+            probe(&link).unwrap(),
+            Target::File(fs::canonicalize(&real).unwrap())
+        );
+        write_atomically(&link, |w| {
+            w.write_all(b"new").map_err(|e| FilmError::io("x", e))
+        })
+        .unwrap();
+        assert!(fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(fs::read(&real).unwrap(), b"new");
+        assert_eq!(dir.entries(), ["link.png", "real.png"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_device_is_written_in_place_not_replaced() {
+        let null = Path::new("/dev/null");
+        assert_eq!(probe(null).unwrap(), Target::Stream(null.to_path_buf()));
+        write_atomically(null, |w| {
+            w.write_all(b"data").map_err(|e| FilmError::io("x", e))
+        })
+        .unwrap();
+        use std::os::unix::fs::FileTypeExt;
+        assert!(fs::metadata(null).unwrap().file_type().is_char_device());
+    }
+
+    #[test]
+    fn probing_finds_a_missing_folder_or_a_file_for_a_folder() {
+        let dir = TestDir::new("atomic-probe");
+        fs::write(dir.0.join("f"), b"").unwrap();
+        let message = |p: PathBuf| probe(&p).unwrap_err().to_string();
+        let missing = dir.0.join("none").join("x.png");
+        assert!(message(missing).ends_with("does not exist"));
+        assert!(message(dir.0.join("f").join("x.png")).ends_with("is not a folder"));
+        assert!(message(dir.0.clone()).ends_with("it is a folder"));
+        // A probe leaves nothing behind
+        assert_eq!(
+            probe(&dir.0.join("x.png")).unwrap(),
+            Target::File(dir.0.join("x.png"))
+        );
+        assert_eq!(dir.entries(), ["f"]);
     }
 
     #[test]

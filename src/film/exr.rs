@@ -21,7 +21,7 @@ use ::exr::prelude::{
     LayerAttributes, LineOrder, SmallVec, SpecificChannels, Vec2, WritableImage,
 };
 
-use super::{check_image_size, write_atomically, FilmError, SpectralBins};
+use super::{check_image_size, stage, FilmError, SpectralBins, Staged};
 use crate::spectrum::color::{SRGB_PRIMARIES_XY, SRGB_WHITE_XY};
 
 /// The OpenEXR `chromaticities` of linear sRGB (Rec. 709 primaries, D65).
@@ -67,7 +67,7 @@ fn encode_error<'a>(path: &'a Path, format: &'static str) -> impl Fn(ExrError) -
 /// Writes a `width` × `height` row-major linear sRGB buffer (row 0 at the top,
 /// values as given: no exposure, no clamping) as an OpenEXR file at `path`
 /// with f32 channels `R`, `G`, `B` and ZIP compression, atomically (see
-/// [`write_atomically`]).
+/// [`super::write_atomically`]).
 ///
 /// Refuses a zero size and a buffer whose length is not `width * height`.
 pub fn write_exr(
@@ -76,6 +76,17 @@ pub fn write_exr(
     height: u32,
     linear_srgb: &[[f32; 3]],
 ) -> Result<(), FilmError> {
+    stage_exr(path, width, height, linear_srgb)?.commit()
+}
+
+/// [`write_exr`] up to the commit: the file written beside `path`, to be put
+/// in place by [`Staged::commit`] (see [`stage`]).
+pub fn stage_exr(
+    path: &Path,
+    width: u32,
+    height: u32,
+    linear_srgb: &[[f32; 3]],
+) -> Result<Staged, FilmError> {
     check_image_size(width, height, linear_srgb.len())?;
     let w = width as usize;
     let channels = SpecificChannels::rgb(|pos: Vec2<usize>| {
@@ -87,7 +98,7 @@ pub fn write_exr(
     let mut image = Image::from_layer(layer);
     image.attributes.chromaticities = Some(srgb_chromaticities());
 
-    write_atomically(path, |out| {
+    stage(path, |out| {
         image
             .write()
             .to_buffered(out)
@@ -120,6 +131,19 @@ pub fn write_spectral_exr(
     radiance: Vec<Vec<f32>>,
     linear_srgb: Vec<[f32; 3]>,
 ) -> Result<(), FilmError> {
+    stage_spectral_exr(path, width, height, bins, radiance, linear_srgb)?.commit()
+}
+
+/// [`write_spectral_exr`] up to the commit: the file written beside `path`,
+/// to be put in place by [`Staged::commit`] (see [`stage`]).
+pub fn stage_spectral_exr(
+    path: &Path,
+    width: u32,
+    height: u32,
+    bins: SpectralBins,
+    radiance: Vec<Vec<f32>>,
+    linear_srgb: Vec<[f32; 3]>,
+) -> Result<Staged, FilmError> {
     check_image_size(width, height, linear_srgb.len())?;
     for plane in &radiance {
         check_image_size(width, height, plane.len())?;
@@ -163,7 +187,7 @@ pub fn write_spectral_exr(
             .other
             .insert(Text::from(key), AttributeValue::Text(Text::from(value)));
     }
-    write_atomically(path, |out| {
+    stage(path, |out| {
         image
             .write()
             .non_parallel()

@@ -9,7 +9,9 @@
 //! - [`sanitize`]: the guard that keeps NaN and infinity out of the film.
 //! - [`write_png`], [`write_exr`]: 8-bit sRGB PNG and linear-sRGB f32 OpenEXR,
 //!   both written through [`write_atomically`] (temporary file in the target's
-//!   folder, synced, then renamed), so a failure never leaves a truncated image.
+//!   folder, synced, then renamed), so a failure never leaves a truncated image;
+//!   [`stage_png`], [`stage_exr`], [`stage_spectral_exr`] stop before the
+//!   rename, so that several outputs are put in place together.
 //!
 //! Film coordinates: pixel (x, y) has x ∈ [0, width) to the right and
 //! y ∈ [0, height) downwards (row 0 is the top row of the image); buffers are
@@ -26,12 +28,14 @@ mod spectral;
 pub mod spectral_exr;
 mod tile;
 
-pub use atomic::write_atomically;
+pub use atomic::{probe, stage, write_atomically, Staged, Target, WriteSeek};
 pub use error::FilmError;
-pub use exr::{spectral_channel_name, write_exr, write_spectral_exr};
+pub use exr::{
+    spectral_channel_name, stage_exr, stage_spectral_exr, write_exr, write_spectral_exr,
+};
 pub use film::{Film, MAX_FILM_BYTES};
 pub use pixel::{sanitize, PixelSum};
-pub use png::{encode_srgb8, to_srgb8, write_png};
+pub use png::{encode_srgb8, stage_png, to_srgb8, write_png};
 pub use spectral::{SpectralBins, SpectralFilm, SpectralTile};
 pub use tile::{Tile, TileRect};
 

@@ -6,7 +6,7 @@ use std::path::Path;
 use image::codecs::png::PngEncoder;
 use image::{ExtendedColorType, ImageEncoder, ImageError};
 
-use super::{check_image_size, write_atomically, FilmError};
+use super::{check_image_size, stage, FilmError, Staged};
 use crate::spectrum::color::srgb_encode;
 
 /// Encodes one linear sRGB value to an 8-bit sRGB code value: clamp to [0, 1]
@@ -40,7 +40,7 @@ pub fn to_srgb8(linear_srgb: &[[f32; 3]], exposure_stops: f32) -> Result<Vec<u8>
 }
 
 /// Writes a `width` × `height` row-major linear sRGB buffer as an RGB 8-bit
-/// PNG at `path`, atomically (see [`write_atomically`]).
+/// PNG at `path`, atomically (see [`super::write_atomically`]).
 ///
 /// Each value is multiplied by 2^`exposure_stops`, clamped to [0, 1] and
 /// sRGB-encoded ([`encode_srgb8`]). Refuses a zero size, a buffer whose length
@@ -52,9 +52,21 @@ pub fn write_png(
     linear_srgb: &[[f32; 3]],
     exposure_stops: f32,
 ) -> Result<(), FilmError> {
+    stage_png(path, width, height, linear_srgb, exposure_stops)?.commit()
+}
+
+/// [`write_png`] up to the commit: the PNG written beside `path`, to be put
+/// in place by [`Staged::commit`] (see [`stage`]).
+pub fn stage_png(
+    path: &Path,
+    width: u32,
+    height: u32,
+    linear_srgb: &[[f32; 3]],
+    exposure_stops: f32,
+) -> Result<Staged, FilmError> {
     check_image_size(width, height, linear_srgb.len())?;
     let bytes = to_srgb8(linear_srgb, exposure_stops)?;
-    write_atomically(path, |w| {
+    stage(path, |w| {
         PngEncoder::new(w)
             .write_image(&bytes, width, height, ExtendedColorType::Rgb8)
             .map_err(|e| match e {
