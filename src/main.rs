@@ -7,7 +7,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
-use newton::film::{probe, stage_exr, stage_png, stage_spectral_exr, SpectralBins, Target};
+use newton::film::{probe, stage_exr, stage_png, stage_spectral_exr, SpectralBins, Staged, Target};
 use newton::integrator::{render, render_spectral, RenderStats};
 use newton::material::{Dielectric, FresnelModel, Material};
 use newton::optics::Ior;
@@ -66,8 +66,10 @@ enum SpectralCommand {
         /// The spectral EXR file.
         file: PathBuf,
         /// Column, from 0 at the left.
+        #[arg(allow_negative_numbers = true)]
         x: u64,
         /// Row, from 0 at the top.
+        #[arg(allow_negative_numbers = true)]
         y: u64,
     },
     /// Integrate every pixel's spectrum to colour and write an sRGB PNG.
@@ -464,9 +466,7 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
                 .map_err(Failure::runtime)?,
         );
     }
-    for output in staged {
-        output.commit().map_err(Failure::runtime)?;
-    }
+    Staged::commit_all(staged).map_err(Failure::runtime)?;
     if !args.quiet {
         let mut outputs = args.output.display().to_string();
         for path in [&args.exr, &args.spectral_exr].into_iter().flatten() {

@@ -1351,3 +1351,23 @@ fn numbers_beyond_32_bits_are_named_as_such() {
         );
     }
 }
+
+#[test]
+fn layers_too_thin_for_the_ray_length_are_refused() {
+    // 1e-6 m layers over the default 10 km: 10¹⁰ refractions per ray, a
+    // render that would not end
+    let dir = TestDir::new("thin-layers");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[atmosphere]\nprofile = { type = \"linear\", n0 = 1.0003, gradient_per_m = -1e-6 }\n\
+             curve = \"layered\"\nlayer_m = 1e-6",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:23:11",
+        "atmosphere.layer_m",
+        &["cross up to 1.0e10 layers; at most 1e7"],
+    );
+}

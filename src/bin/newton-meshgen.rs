@@ -48,7 +48,7 @@ struct BumpySphereArgs {
     #[arg(short, long)]
     output: PathBuf,
     /// Least number of triangles (the mesh has 4·rows·(rows − 1)).
-    #[arg(long, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(8..=100_000_000))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1_000_000, value_parser = clap::value_parser!(u64).range(8..=100_000_000))]
     triangles: u64,
 }
 
@@ -58,31 +58,31 @@ struct BrilliantArgs {
     #[arg(short, long, default_value = "scenes/meshes/round-brilliant.obj")]
     output: PathBuf,
     /// Girdle diameter across opposite girdle corners, scene units (m).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1.0)]
     diameter: f64,
     /// Table width across corners, fraction of the diameter.
-    #[arg(long, default_value_t = 0.57)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.57)]
     table: f64,
     /// Bezel facets' angle to the girdle plane, degrees.
-    #[arg(long, default_value_t = 34.5)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 34.5)]
     crown_angle_deg: f64,
     /// Pavilion mains' angle to the girdle plane, degrees.
-    #[arg(long, default_value_t = 40.75)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 40.75)]
     pavilion_angle_deg: f64,
     /// Girdle thickness at the facet points, fraction of the diameter.
-    #[arg(long, default_value_t = 0.03)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.03)]
     girdle: f64,
     /// Star length, fraction of the plan distance from table edge to girdle.
-    #[arg(long, default_value_t = 0.5)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.5)]
     star: f64,
     /// Lower-half length, fraction of the plan distance from girdle to centre.
-    #[arg(long, default_value_t = 0.775)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.775)]
     lower_girdle: f64,
     /// Culet width across corners, fraction of the diameter (0: pointed).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.0)]
     culet: f64,
     /// Number of flat girdle faces, a multiple of 16.
-    #[arg(long, default_value_t = 64)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 64)]
     girdle_segments: u32,
 }
 

@@ -24,13 +24,13 @@ use newton::spectrum::rgb_fit::fit_srgb_table;
 #[command(version)]
 struct Args {
     /// Lattice nodes per axis (the table holds 3 × res³ fits).
-    #[arg(long, default_value_t = 32, value_parser = clap::value_parser!(u32).range(3..=256))]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 32, value_parser = clap::value_parser!(u32).range(3..=256))]
     res: u32,
     /// Output table file.
     #[arg(short, long, default_value = "spectra/srgb_jakob2019.bin")]
     output: PathBuf,
     /// Worker threads (default: all cores).
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=1024))]
     threads: Option<u32>,
 }
 

@@ -78,9 +78,13 @@ fn resolve(path: &Path) -> io::Result<Target> {
         Ok(m) if m.is_dir() => return Err(not_a_file()),
         Ok(m) if m.is_file() => fs::canonicalize(path)?,
         Ok(_) => return Ok(Target::Stream(path.to_path_buf())),
-        // No file yet (or a link to none: the link is replaced), or a
-        // folder on the way that is not a folder (reported below)
-        Err(e) if matches!(e.kind(), NotFound | NotADirectory) => path.to_path_buf(),
+        // No file yet, or a folder on the way that is not a folder
+        // (reported below), or a link to a file not made yet: the file it
+        // names is made
+        Err(e) if matches!(e.kind(), NotFound | NotADirectory) => match fs::read_link(path) {
+            Ok(to) => folder_of(path).join(to),
+            Err(_) => path.to_path_buf(),
+        },
         Err(e) => return Err(e),
     };
     let folder = folder_of(&file);
@@ -122,13 +126,18 @@ fn create_temp(file: &Path) -> io::Result<(File, TempGuard)> {
 }
 
 /// Checks, before any work is done, that `path` can be written: resolves it
-/// ([`Target`]) and, for a file, creates and removes a temporary file in its
+/// ([`Target`]); for a file, opens an existing one for writing without
+/// changing it (a read-only or immutable file is refused, as by any program
+/// that writes in place), and creates and removes a temporary file in its
 /// folder (which finds a read-only or forbidden folder). A device or pipe is
 /// not opened (opening a pipe waits for its reader).
 pub fn probe(path: &Path) -> Result<Target, FilmError> {
     let io_err = |error: io::Error| FilmError::io(path, error);
     let target = resolve(path).map_err(io_err)?;
     if let Target::File(file) = &target {
+        if file.exists() {
+            OpenOptions::new().write(true).open(file).map_err(io_err)?;
+        }
         let folder = folder_of(file).display();
         let (f, guard) = create_temp(file).map_err(|e| {
             io_err(io::Error::new(
@@ -198,6 +207,14 @@ where
 }
 
 impl Staged {
+    /// Puts every output of `staged` in place: the devices and pipes first
+    /// (the writes that can still fail, as on a full device), then the
+    /// renames, so that a failure leaves the files as they were.
+    pub fn commit_all(mut staged: Vec<Staged>) -> Result<(), FilmError> {
+        staged.sort_by_key(|s| matches!(s.place, Place::Renamed { .. }));
+        staged.into_iter().try_for_each(Staged::commit)
+    }
+
     /// Puts the output in place: renames the temporary file onto the target,
     /// replacing any file there, or writes the bytes to the device.
     pub fn commit(self) -> Result<(), FilmError> {
@@ -371,6 +388,60 @@ pub(crate) mod tests {
             .is_symlink());
         assert_eq!(fs::read(&real).unwrap(), b"new");
         assert_eq!(dir.entries(), ["link.png", "real.png"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_to_no_file_yet_makes_the_file_it_names() {
+        let dir = TestDir::new("atomic-dangling");
+        let link = dir.0.join("link.png");
+        std::os::unix::fs::symlink("made.png", &link).unwrap();
+        write_atomically(&link, |w| {
+            w.write_all(b"new").map_err(|e| FilmError::io("x", e))
+        })
+        .unwrap();
+        assert!(fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(fs::read(dir.0.join("made.png")).unwrap(), b"new");
+        // A link into a folder that does not exist is refused as such
+        std::os::unix::fs::symlink("none/x.png", dir.0.join("bad.png")).unwrap();
+        let e = probe(&dir.0.join("bad.png")).unwrap_err().to_string();
+        assert!(e.ends_with("does not exist"), "{e}");
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn a_failing_device_is_written_before_any_file_is_replaced() {
+        // /dev/full refuses every write (ENOSPC): the PNG beside it must
+        // stay as it was
+        let full = Path::new("/dev/full");
+        if !full.exists() {
+            return;
+        }
+        let dir = TestDir::new("atomic-full");
+        let png = dir.0.join("out.png");
+        fs::write(&png, b"old").unwrap();
+        let write = |w: &mut dyn WriteSeek| w.write_all(b"new").map_err(|e| FilmError::io("x", e));
+        let staged = vec![stage(&png, write).unwrap(), stage(full, write).unwrap()];
+        assert!(Staged::commit_all(staged).is_err());
+        assert_eq!(fs::read(&png).unwrap(), b"old");
+        assert_eq!(dir.entries(), ["out.png"]);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_read_only_file_is_refused_before_the_work() {
+        let dir = TestDir::new("atomic-read-only");
+        let file = dir.0.join("kept.png");
+        fs::write(&file, b"old").unwrap();
+        let mut perms = fs::metadata(&file).unwrap().permissions();
+        perms.set_readonly(true);
+        fs::set_permissions(&file, perms).unwrap();
+        // Root may write a read-only file; anyone else is refused
+        let writable = OpenOptions::new().write(true).open(&file).is_ok();
+        assert_eq!(probe(&file).is_ok(), writable);
     }
 
     #[cfg(unix)]

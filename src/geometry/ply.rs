@@ -250,6 +250,9 @@ struct Body<'a> {
     encoding: Encoding,
     /// ASCII: the line being read (1-based, counted from the body's start)
     line: usize,
+    /// ASCII: whether a value of the current row has been read (a row is
+    /// one line, so a line break must not come before the row's end).
+    mid_row: bool,
 }
 
 impl<'a> Body<'a> {
@@ -259,7 +262,24 @@ impl<'a> Body<'a> {
             at: 0,
             encoding,
             line: 1,
+            mid_row: false,
         }
+    }
+
+    /// Ends a row: in an ASCII body the rest of its line must be blank.
+    fn end_row(&mut self) -> Result<(), String> {
+        if self.encoding != Encoding::Ascii {
+            return Ok(());
+        }
+        self.mid_row = false;
+        while let Some(&c) = self.bytes.get(self.at) {
+            match c {
+                b'\n' => break,
+                b' ' | b'\t' | b'\r' => self.at += 1,
+                _ => return Err("the line holds more values than the row's properties".into()),
+            }
+        }
+        Ok(())
     }
 
     /// The next value of type `ty`, as f64 (exact for every PLY type).
@@ -312,6 +332,14 @@ impl<'a> Body<'a> {
     fn word(&mut self, ty: Scalar) -> Result<f64, String> {
         while let Some(&c) = self.bytes.get(self.at) {
             if c == b'\n' {
+                if self.mid_row {
+                    let rest = &self.bytes[self.at..];
+                    return Err(if rest.iter().all(u8::is_ascii_whitespace) {
+                        "the file ends early".into()
+                    } else {
+                        "the line ends before the row's last value".into()
+                    });
+                }
                 self.line += 1;
             }
             if !c.is_ascii_whitespace() {
@@ -334,6 +362,7 @@ impl<'a> Body<'a> {
         let v: f64 = text
             .parse()
             .map_err(|_| format!("{text:?} is not a number"))?;
+        self.mid_row = true;
         let integer = !matches!(ty, Scalar::F32 | Scalar::F64);
         if integer && v.fract() != 0.0 {
             return Err(format!("{text:?} is not an integer"));
@@ -434,6 +463,8 @@ fn read_vertices(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Resu
                 }
                 .map_err(|e| row_error(element, row, body, e))?;
             }
+            body.end_row()
+                .map_err(|e| row_error(element, row, body, e))?;
             push(&|k| values[k] as f32);
         }
     }
@@ -510,6 +541,8 @@ fn read_faces(body: &mut Body, element: &Element, mesh: &mut PlyMesh) -> Result<
                 }
             }
         }
+        body.end_row()
+            .map_err(|e| row_error(element, row, body, e))?;
     }
     Ok(())
 }
@@ -567,6 +600,8 @@ fn skip(body: &mut Body, element: &Element) -> Result<(), String> {
             }
             .map_err(|e| row_error(element, row, body, e))?;
         }
+        body.end_row()
+            .map_err(|e| row_error(element, row, body, e))?;
     }
     Ok(())
 }
@@ -691,7 +726,7 @@ end_header
             assert!(e.contains("t.ply") && e.contains("ends early"), "{e}");
             assert!(e.contains("row"), "{e}");
         }
-        let cases: [(&str, &str); 8] = [
+        let cases: [(&str, &str); 10] = [
             ("", "does not start with \"ply\""),
             ("ply\nformat ascii 1.0\n", "no end_header"),
             ("ply\nelement vertex 1\nend_header\n", "no format line"),
@@ -700,6 +735,9 @@ end_header
             ("ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n3 0 1 2\n", "past the 1 vertices"),
             ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 one 0\n3 0 1 2\n", "row 3 of 3 (body line 3): \"one\" is not a number"),
             ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "3 or more vertices"),
+            // An ASCII row is one line: a short or a long one is its own error
+            ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0\n0 1 0\n3 0 1 2\n", "element vertex row 2 of 3 (body line 2): the line ends before the row's last value"),
+            ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0 7\n0 1 0\n3 0 1 2\n", "element vertex row 2 of 3 (body line 2): the line holds more values"),
         ];
         for (text, expected) in cases {
             let e = parse(text.as_bytes()).unwrap_err();

@@ -51,6 +51,11 @@ pub fn read_two_columns(
             None if !seen_header && lambda_nm.is_empty() && is_header(&fields) => {
                 seen_header = true;
             }
+            None if lambda_nm.is_empty() && is_header(&fields) => {
+                return bad(SpectrumError::BadTable(format!(
+                    "a second header line, \"{line}\": one is allowed, before the data"
+                )))
+            }
             _ => {
                 return bad(SpectrumError::BadTable(format!(
                     "expected {expected}, found \"{line}\""
@@ -100,7 +105,7 @@ mod tests {
             (
                 "nm,value\nwavelength,reflectance\n400,0.1\n",
                 2,
-                "found \"wavelength,reflectance\"",
+                "a second header line",
             ),
             ("", 1, "needs at least 2 rows, got 0"),
         ];

@@ -5,6 +5,10 @@ use super::*;
 use crate::optics::air::AirColumn;
 use crate::optics::gradient::{Atmosphere, Curve, IndexProfile, Stratification};
 
+/// The most layer boundaries a layered curve may let a ray cross
+/// (`max_length_m / layer_m`): the default 10 km of 1 cm layers is 10⁶.
+const MAX_LAYER_CROSSINGS: f64 = 1e7;
+
 /// `[atmosphere]`: the profile's numbers checked, the defaults filled in.
 pub(super) fn atmosphere(
     a: &AtmosphereDef,
@@ -195,12 +199,28 @@ pub(super) fn atmosphere(
             }
         }
     };
+    let max_length = positive(a.max_length_m, 10_000.0, "max_length_m")?;
+    if let Curve::Layered { layer } = curve {
+        // A layered ray crosses up to max_length / layer boundaries, each a
+        // refraction: bound them so that a render ends
+        let crossings = max_length / layer;
+        if crossings > MAX_LAYER_CROSSINGS {
+            return Err(BuildError::new(
+                &path.key("layer_m"),
+                format!(
+                    "{layer} m layers over max_length_m = {max_length} m let a ray cross up to \
+                     {crossings:.1e} layers; at most {MAX_LAYER_CROSSINGS:e} (thicker layers, \
+                     a shorter max_length_m, or curve = \"adaptive\")"
+                ),
+            ));
+        }
+    }
     Ok(Atmosphere {
         profile,
         shape,
         curve,
         top,
-        max_length: positive(a.max_length_m, 10_000.0, "max_length_m")?,
+        max_length,
         ground: opt_spectrum(&a.ground, 0.0, Role::Emission, ctx, &path.key("ground"))?,
     })
 }
