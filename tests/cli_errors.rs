@@ -472,6 +472,22 @@ fn negative_height_in_the_file() {
 }
 
 #[test]
+fn a_date_for_a_number_is_called_a_date() {
+    // serde sees a TOML date as a map; the message says what was written
+    let dir = TestDir::new("date-spp");
+    dir.write(
+        "scene.toml",
+        &scene("width = 8\nheight = 8\nspp = 1979-05-27", ""),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:4:7",
+        "render.spp",
+        &["invalid type: a date or time, expected an integer"],
+    );
+}
+
+#[test]
 fn zero_spp_in_the_file() {
     let dir = TestDir::new("zero-spp");
     dir.write("scene.toml", &scene("width = 8\nheight = 8\nspp = 0", ""));

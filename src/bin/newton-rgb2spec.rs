@@ -13,7 +13,7 @@ use clap::Parser;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use newton::film::{probe, write_atomically, FilmError};
+use newton::film::{probe, write_atomically, FilmError, Target};
 use std::time::Instant;
 
 use newton::spectrum::rgb::RgbToSpectrumTable;
@@ -37,8 +37,19 @@ struct Args {
 fn main() -> ExitCode {
     let args = Args::parse();
     // The output is checked before the fit, which takes minutes
-    if let Err(e) = probe(&args.output) {
-        eprintln!("error: -o: {e}");
+    let target = match probe(&args.output) {
+        Ok(target) => target,
+        Err(e) => {
+            eprintln!("error: -o: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    // (a device or pipe takes any name)
+    if matches!(target, Target::File(_)) && args.output.extension().is_none_or(|e| e != "bin") {
+        eprintln!(
+            "error: -o {}: the table's file name must end in .bin",
+            args.output.display()
+        );
         return ExitCode::from(2);
     }
     if let Some(n) = args.threads {

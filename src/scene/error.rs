@@ -222,11 +222,20 @@ impl<'a> Locator<'a> {
             Some(doc) => serde_place::find(doc, span, message),
             None => (None, span),
         };
+        let mut message = serde_place::plain_message(message);
+        // serde sees a TOML date or time as a map (the toml crate's
+        // representation of one): say what was written
+        let written = place.as_ref().and_then(|s| self.source.get(s.clone()));
+        if written.is_some_and(|w| w.trim().parse::<toml_edit::Datetime>().is_ok()) {
+            if let Some(rest) = message.strip_prefix("invalid type: map") {
+                message = format!("invalid type: a date or time{rest}");
+            }
+        }
         SceneError::Invalid {
             file: file.to_string(),
             location: place.map(|s| Location::of_span(self.source, s)),
             key: key.map(|k| k.to_string()).filter(|k| !k.is_empty()),
-            message: serde_place::plain_message(message),
+            message,
         }
     }
 }
