@@ -188,10 +188,7 @@ fn check_records(bytes: &[u8]) -> Result<(), String> {
 }
 
 /// Checks that the words of a `v`, `vt` or `vn` record (`what`) are finite
-/// numbers; returns how many there are and the fourth, if any. Words of
-/// digits, signs, points and exponents alone are taken as numbers without
-/// being converted (`tobj` converts them); only the others are parsed, to
-/// say what is wrong with them.
+/// f32 numbers; returns how many there are and the fourth, if any.
 fn numbers(
     words: std::str::SplitAsciiWhitespace,
     what: &str,
@@ -199,18 +196,13 @@ fn numbers(
     let mut count = 0;
     let mut fourth = None;
     for w in words {
-        let plain = w
-            .bytes()
-            .all(|b| b.is_ascii_digit() || matches!(b, b'+' | b'-' | b'.' | b'e' | b'E'));
-        if !plain || count == 3 {
-            match w.parse::<f32>() {
-                Ok(x) if x.is_finite() => fourth = fourth.or((count == 3).then_some(x)),
-                Ok(_) => return Err(format!("`{w}` is not a finite number")),
-                Err(_) => {
-                    return Err(format!(
-                        "`{w}` is not a number ({what} coordinates are numbers)"
-                    ))
-                }
+        match w.parse::<f32>() {
+            Ok(x) if x.is_finite() => fourth = fourth.or((count == 3).then_some(x)),
+            Ok(_) => return Err(format!("`{w}` is not a finite number")),
+            Err(_) => {
+                return Err(format!(
+                    "`{w}` is not a number ({what} coordinates are numbers)"
+                ))
             }
         }
         count += 1;
@@ -433,6 +425,8 @@ f 1//1 2//1 3//1
             ),
             ("v 0 zero 1\n", "line 4: `v 0 zero 1`: `zero` is not a number"),
             ("v 0 nan 1\n", "line 4: `v 0 nan 1`: `nan` is not a finite number"),
+            ("v 0 1e 1\n", "line 4: `v 0 1e 1`: `1e` is not a number"),
+            ("v 0 1e39 1\n", "line 4: `v 0 1e39 1`: `1e39` is not a finite number"),
             ("vt 0.5\n", "line 4: `vt 0.5`: a texture coordinate is u v or u v w, here 1"),
             ("vn 0 1\n", "line 4: `vn 0 1`: a normal is x y z, here 2 numbers"),
             ("# fine\nv 1 1 0 # a comment\n", "line 5: `v 1 1 0 # a comment`: `#` is not a number"),
