@@ -266,8 +266,8 @@ fn run_spectral(cmd: SpectralCommand) -> Result<(), Failure> {
                     "--exposure: must be a finite number of stops, got {exposure}"
                 )));
             }
-            check_output("-o", &output, "png")?;
-            check_distinct(&[("-o", &output)], Some(("the input", &file)))?;
+            let target = check_output("-o", &output, "png")?;
+            check_distinct(&[("-o", &output, target)], Some(("the input", &file)))?;
             let image = read(&file)?;
             let illuminant = illuminant.map(|i| match i {
                 IlluminantArg::E => Illuminant::E,
@@ -346,9 +346,10 @@ fn progress_bar(total_samples: u64, quiet: bool) -> ProgressBar {
 /// be written (a usage error, exit 2): its folder is missing, it names a
 /// folder, the folder is read-only, or a file's name does not end in
 /// `.<extension>` (a device or pipe such as `/dev/stdout` takes any name).
-/// (The write itself is atomic, so a failure after rendering still leaves
-/// nothing behind.)
-fn check_output(flag: &str, path: &Path, extension: &str) -> Result<(), Failure> {
+/// Returns the file or device it leads to ([`Target::path`]). (The write
+/// itself is atomic, so a failure after rendering still leaves nothing
+/// behind.)
+fn check_output(flag: &str, path: &Path, extension: &str) -> Result<PathBuf, Failure> {
     let target = probe(path).map_err(|e| Failure::usage(format!("{flag}: {e}")))?;
     let named = path
         .extension()
@@ -359,41 +360,29 @@ fn check_output(flag: &str, path: &Path, extension: &str) -> Result<(), Failure>
             path.display()
         )));
     }
-    Ok(())
+    Ok(target.path().to_path_buf())
 }
 
-/// The file `path` names, for telling whether two paths are the same file:
-/// canonical (links resolved) where it exists, else its folder's canonical
-/// path joined with its name.
-fn file_identity(path: &Path) -> PathBuf {
-    if let Ok(p) = std::fs::canonicalize(path) {
-        return p;
-    }
-    let folder = match path.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    match (std::fs::canonicalize(folder), path.file_name()) {
-        (Ok(f), Some(name)) => f.join(name),
-        _ => path.to_path_buf(),
-    }
-}
-
-/// Fails (exit 2) if two of `outputs` (flag, path) are the same file, or one
-/// of them is the input `input` (flag or description, path): one would
-/// overwrite the other.
-fn check_distinct(outputs: &[(&str, &Path)], input: Option<(&str, &Path)>) -> Result<(), Failure> {
-    for (i, &(flag, path)) in outputs.iter().enumerate() {
-        let id = file_identity(path);
-        let earlier = outputs[..i].iter().copied().chain(input);
-        for (other, other_path) in earlier {
-            if file_identity(other_path) == id {
-                return Err(Failure::usage(format!(
-                    "{flag} {}: the same file as {other} {}",
-                    path.display(),
-                    other_path.display()
-                )));
-            }
+/// Fails (exit 2) if two of `outputs` (flag, path as given, the file it
+/// leads to from [`check_output`]) are the same file, or one of them is
+/// the file `input` (its description and path): one would overwrite the
+/// other.
+fn check_distinct(
+    outputs: &[(&str, &Path, PathBuf)],
+    input: Option<(&str, &Path)>,
+) -> Result<(), Failure> {
+    let input = input.map(|(what, path)| {
+        let file = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
+        (what, path, file)
+    });
+    for (i, (flag, path, file)) in outputs.iter().enumerate() {
+        let mut earlier = outputs[..i].iter().chain(input.as_ref());
+        if let Some((other, other_path, _)) = earlier.find(|o| o.2 == *file) {
+            return Err(Failure::usage(format!(
+                "{flag} {}: the same file as {other} {}",
+                path.display(),
+                other_path.display()
+            )));
         }
     }
     Ok(())
@@ -416,11 +405,11 @@ fn run_render(args: RenderArgs) -> Result<(), Failure> {
             .as_deref()
             .map(|p| ("--spectral-exr", p, "exr")),
     );
-    for &(flag, path, extension) in &outputs {
-        check_output(flag, path, extension)?;
-    }
-    let named: Vec<(&str, &Path)> = outputs.iter().map(|&(f, p, _)| (f, p)).collect();
-    check_distinct(&named, args.scene.as_deref().map(|p| ("the scene", p)))?;
+    let checked = outputs
+        .into_iter()
+        .map(|(flag, path, extension)| Ok((flag, path, check_output(flag, path, extension)?)))
+        .collect::<Result<Vec<_>, Failure>>()?;
+    check_distinct(&checked, args.scene.as_deref().map(|p| ("the scene", p)))?;
     let bins = match &args.spectral_exr {
         Some(_) => Some(
             SpectralBins::new(args.lambda_min, args.lambda_max, args.spectral_bins).map_err(

@@ -51,11 +51,21 @@ impl Drop for TempGuard {
 /// Where an output path leads.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Target {
-    /// A regular file, existing or not (through any symbolic links): replaced
-    /// by a rename.
+    /// A regular file, existing or not (through any symbolic links), as a
+    /// canonical path: replaced by a rename.
     File(PathBuf),
     /// An existing device, pipe or socket: written in place.
     Stream(PathBuf),
+}
+
+impl Target {
+    /// The file or device written: two outputs whose targets have the same
+    /// path would overwrite each other.
+    pub fn path(&self) -> &Path {
+        match self {
+            Target::File(p) | Target::Stream(p) => p,
+        }
+    }
 }
 
 /// The folder a file `path` lies in (`.` for a bare name).
@@ -66,8 +76,10 @@ fn folder_of(path: &Path) -> &Path {
     }
 }
 
-/// Resolves `path` ([`Target`]); fails on a path that names a folder or no
-/// file, or whose folder is missing or not a folder.
+/// Resolves `path` ([`Target`]): a file's folder is made canonical, so
+/// that every spelling of a path gives the same target; fails on a path
+/// that names a folder or no file, or whose folder is missing or not a
+/// folder.
 fn resolve(path: &Path) -> io::Result<Target> {
     use io::ErrorKind::{NotADirectory, NotFound};
     let not_a_file = || io::Error::new(io::ErrorKind::InvalidInput, "it is a folder");
@@ -88,8 +100,11 @@ fn resolve(path: &Path) -> io::Result<Target> {
         Err(e) => return Err(e),
     };
     let folder = folder_of(&file);
+    let Some(name) = file.file_name() else {
+        return Err(not_a_file());
+    };
     match fs::metadata(folder) {
-        Ok(m) if m.is_dir() => Ok(Target::File(file)),
+        Ok(m) if m.is_dir() => Ok(Target::File(fs::canonicalize(folder)?.join(name))),
         Ok(_) => Err(io::Error::new(
             io::ErrorKind::NotADirectory,
             format!("{} is not a folder", folder.display()),
