@@ -43,6 +43,16 @@ fn white_furnace() -> Scene {
     )
 }
 
+/// Checks that the furnace's mean XYZ `mean` is the background's 0.5 in
+/// each component, to 0.005 (the mean over 576 pixels × 64 samples has a
+/// standard error under 0.2 %); `what` names the case.
+fn assert_white(mean: DVec3, what: &str) {
+    assert!(
+        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
+        "{what}: {mean}"
+    );
+}
+
 /// Mean XYZ over the pixels and the largest per-pixel deviation from `y`.
 fn stats(scene: &Scene) -> (DVec3, f64) {
     let (film, st) = render(scene, &|_| {}).unwrap();
@@ -60,10 +70,7 @@ fn a_white_lambertian_sphere_in_a_furnace_vanishes() {
     // each, as for any constant spectrum in newton's normalisation). The
     // mean over 576 pixels × 64 samples has a standard error under 0.2 %.
     let (mean, worst) = stats(&white_furnace());
-    assert!(
-        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
-        "{mean}"
-    );
+    assert_white(mean, "white");
     assert!(worst < 0.1, "a pixel is {worst} from 0.5");
     // A Phong surface that is 60 % Lambertian and 40 % mirror also has
     // albedo 1: the path picks the lobe or the mirror ray in proportion to
@@ -74,10 +81,7 @@ fn a_white_lambertian_sphere_in_a_furnace_vanishes() {
         64,
     );
     let (mean, _) = stats(&scene);
-    assert!(
-        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
-        "mixed: {mean}"
-    );
+    assert_white(mean, "mixed");
 }
 
 #[test]
@@ -333,10 +337,7 @@ fn russian_roulette_from_the_first_vertex_leaves_the_furnace_white() {
     scene.settings.path.rr_depth = 1;
     scene.settings.path.light_sampler = newton::scene::LightSampler::Uniform;
     let (mean, _) = stats(&scene);
-    assert!(
-        (mean - DVec3::splat(0.5)).abs().max_element() < 0.005,
-        "{mean}"
-    );
+    assert_white(mean, "roulette from the first vertex");
 }
 
 #[test]

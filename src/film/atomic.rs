@@ -302,15 +302,17 @@ pub(crate) mod tests {
         }
     }
 
+    /// A writer for [`stage`] and [`write_atomically`] that writes `bytes`.
+    fn writes(bytes: &'static [u8]) -> impl Fn(&mut dyn WriteSeek) -> Result<(), FilmError> {
+        move |w| w.write_all(bytes).map_err(|e| FilmError::io("x", e))
+    }
+
     #[test]
     fn writes_and_replaces_the_target() {
         let dir = TestDir::new("atomic-ok");
         let target = dir.0.join("a.bin");
         fs::write(&target, b"old").unwrap();
-        write_atomically(&target, |w| {
-            w.write_all(b"new").map_err(|e| FilmError::io("a", e))
-        })
-        .unwrap();
+        write_atomically(&target, writes(b"new")).unwrap();
         assert_eq!(fs::read(&target).unwrap(), b"new");
         assert_eq!(dir.entries(), ["a.bin"]);
     }
@@ -362,11 +364,8 @@ pub(crate) mod tests {
         let dir = TestDir::new("atomic-staged");
         let (a, b) = (dir.0.join("a.png"), dir.0.join("b.exr"));
         fs::write(&a, b"old a").unwrap();
-        let write = |bytes: &'static [u8]| {
-            move |w: &mut dyn WriteSeek| w.write_all(bytes).map_err(|e| FilmError::io("x", e))
-        };
-        let first = stage(&a, write(b"new a")).unwrap();
-        let second = stage(&b, write(b"new b")).unwrap();
+        let first = stage(&a, writes(b"new a")).unwrap();
+        let second = stage(&b, writes(b"new b")).unwrap();
         // Written beside the targets, not yet on them
         assert_eq!(fs::read(&a).unwrap(), b"old a");
         assert!(!b.exists());
@@ -376,7 +375,7 @@ pub(crate) mod tests {
         assert_eq!(fs::read(&a).unwrap(), b"new a");
         assert_eq!(fs::read(&b).unwrap(), b"new b");
         // An output dropped uncommitted (a later one failed) changes nothing
-        let dropped = stage(&a, write(b"newer a")).unwrap();
+        let dropped = stage(&a, writes(b"newer a")).unwrap();
         drop(dropped);
         assert_eq!(fs::read(&a).unwrap(), b"new a");
         assert_eq!(dir.entries(), ["a.png", "b.exr"]);
@@ -393,10 +392,7 @@ pub(crate) mod tests {
             probe(&link).unwrap(),
             Target::File(fs::canonicalize(&real).unwrap())
         );
-        write_atomically(&link, |w| {
-            w.write_all(b"new").map_err(|e| FilmError::io("x", e))
-        })
-        .unwrap();
+        write_atomically(&link, writes(b"new")).unwrap();
         assert!(fs::symlink_metadata(&link)
             .unwrap()
             .file_type()
@@ -411,10 +407,7 @@ pub(crate) mod tests {
         let dir = TestDir::new("atomic-dangling");
         let link = dir.0.join("link.png");
         std::os::unix::fs::symlink("made.png", &link).unwrap();
-        write_atomically(&link, |w| {
-            w.write_all(b"new").map_err(|e| FilmError::io("x", e))
-        })
-        .unwrap();
+        write_atomically(&link, writes(b"new")).unwrap();
         assert!(fs::symlink_metadata(&link)
             .unwrap()
             .file_type()
@@ -438,8 +431,10 @@ pub(crate) mod tests {
         let dir = TestDir::new("atomic-full");
         let png = dir.0.join("out.png");
         fs::write(&png, b"old").unwrap();
-        let write = |w: &mut dyn WriteSeek| w.write_all(b"new").map_err(|e| FilmError::io("x", e));
-        let staged = vec![stage(&png, write).unwrap(), stage(full, write).unwrap()];
+        let staged = vec![
+            stage(&png, writes(b"new")).unwrap(),
+            stage(full, writes(b"new")).unwrap(),
+        ];
         assert!(Staged::commit_all(staged).is_err());
         assert_eq!(fs::read(&png).unwrap(), b"old");
         assert_eq!(dir.entries(), ["out.png"]);
@@ -464,10 +459,7 @@ pub(crate) mod tests {
     fn a_device_is_written_in_place_not_replaced() {
         let null = Path::new("/dev/null");
         assert_eq!(probe(null).unwrap(), Target::Stream(null.to_path_buf()));
-        write_atomically(null, |w| {
-            w.write_all(b"data").map_err(|e| FilmError::io("x", e))
-        })
-        .unwrap();
+        write_atomically(null, writes(b"data")).unwrap();
         use std::os::unix::fs::FileTypeExt;
         assert!(fs::metadata(null).unwrap().file_type().is_char_device());
     }
