@@ -3,7 +3,7 @@
 //!
 //! - [`write_exr`]: linear sRGB `R`, `G`, `B`, with the sRGB primaries and D65
 //!   white in the `chromaticities` attribute;
-//! - [`write_spectral_exr`]: the spectral layout of Fichet, Pacanowski &
+//! - [`stage_spectral_exr`]: the spectral layout of Fichet, Pacanowski &
 //!   Wilkie, "An OpenEXR Layout for Spectral Images", JCGT 10(3), 2021: one
 //!   emissive channel `S0.<λ>nm` per wavelength bin, λ its centre in nm with
 //!   six decimals and a decimal comma (`S0.552,500000nm`), holding spectral
@@ -113,29 +113,19 @@ pub fn spectral_channel_name(centre_nm: f64) -> String {
     format!("S0.{value}nm")
 }
 
-/// Writes a spectral OpenEXR file at `path`, atomically: `radiance` holds one
-/// row-major plane per bin of `bins` (mean spectral radiance, W·m⁻²·sr⁻¹·nm⁻¹),
-/// `linear_srgb` the preview. The planes are moved into the file's channels,
-/// not copied, the preview is dropped once its channels are built, and the
-/// blocks are compressed one after the other, so that writing needs little
-/// more memory than the channels themselves (a parallel encoder would hold
-/// many compressed blocks at once: 10 % more for 80 bins at 1920 × 1080).
+/// Writes a spectral OpenEXR file for `path` beside it, to be put in place
+/// by [`Staged::commit`] (see [`stage`]; a command writes its spectral EXR
+/// with its other outputs, so this one has no `write_` twin): `radiance`
+/// holds one row-major plane per bin of `bins` (mean spectral radiance,
+/// W·m⁻²·sr⁻¹·nm⁻¹), `linear_srgb` the preview. The planes are moved into
+/// the file's channels, not copied, the preview is dropped once its
+/// channels are built, and the blocks are compressed one after the other,
+/// so that writing needs little more memory than the channels themselves (a
+/// parallel encoder would hold many compressed blocks at once: 10 % more for
+/// 80 bins at 1920 × 1080).
 ///
 /// Refuses a zero size, planes or a preview whose length is not
 /// `width * height`, and a plane count that is not the bin count.
-pub fn write_spectral_exr(
-    path: &Path,
-    width: u32,
-    height: u32,
-    bins: SpectralBins,
-    radiance: Vec<Vec<f32>>,
-    linear_srgb: Vec<[f32; 3]>,
-) -> Result<(), FilmError> {
-    stage_spectral_exr(path, width, height, bins, radiance, linear_srgb)?.commit()
-}
-
-/// [`write_spectral_exr`] up to the commit: the file written beside `path`,
-/// to be put in place by [`Staged::commit`] (see [`stage`]).
 pub fn stage_spectral_exr(
     path: &Path,
     width: u32,
