@@ -23,7 +23,10 @@
 mod bounds;
 mod bvh;
 mod camera;
+#[cfg(test)]
+pub(crate) mod chi2;
 mod cuboid;
+pub mod distribution;
 mod error;
 mod filter;
 mod frame;

@@ -35,8 +35,9 @@ pub fn shadow_reach(remaining: f32, sphere_light: bool) -> f32 {
     }
 }
 
-/// The shadow-ray visibility V of light `light` from the hit at `p` (with
-/// the unit geometric normal `n_geom`), reached by a ray in `media`: 1 if
+/// The shadow-ray visibility V of light `light` (`None`: the background,
+/// at an infinite `distance`) from the hit at `p` (with the unit geometric
+/// normal `n_geom`), reached by a ray in `media`: 1 if
 /// the ray reaches the sampled point `distance` away in direction `wi`, 0
 /// behind an opaque object, and the transmittance of the transparent objects
 /// in between otherwise (interface transmittance times Beer–Lambert,
@@ -53,13 +54,13 @@ pub fn transmittance(
     n_geom: Vec3,
     wi: Vec3,
     distance: f32,
-    light: u32,
+    light: Option<u32>,
     media: &MediumStack,
     wl: &SampledWavelengths,
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
     let eps = scene.settings.eps_scale;
-    let is_sphere = matches!(scene.lights[light as usize], Light::Sphere { .. });
+    let is_sphere = light.is_some_and(|k| matches!(scene.lights[k as usize], Light::Sphere { .. }));
     let target = p + wi * distance;
     let mut origin = offset_origin(p, n_geom, wi, eps);
     let mut media = *media;
@@ -87,7 +88,7 @@ pub fn transmittance(
             return v * beer_transmittance(sigma, remaining);
         };
         let (material, object) = match scene.surfaces[h.prim as usize] {
-            Surface::Emitter(l) if l == light => {
+            Surface::Emitter(l) if Some(l) == light => {
                 let sigma = medium_sigma_a(scene, media.top(), wl);
                 return v * beer_transmittance(sigma, h.t);
             }

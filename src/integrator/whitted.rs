@@ -89,11 +89,21 @@ pub struct Branch<'a> {
     /// distribution ray: its throughput can no longer be replayed at a
     /// photon's wavelength, and later rough hits draw one ray each.
     pub glossy: bool,
-    /// For a ray drawn from a rough surface's BSDF: the density of the
-    /// surface's distribution rays in its direction (the number drawn times
-    /// the pdf, per steradian) and the point it left, to weigh a sphere
-    /// light it meets against the shadow rays that also found it.
-    pub mis: Option<(f32, Vec3)>,
+    /// For a ray drawn from a rough surface's BSDF: what weighs the light
+    /// it finds against the shadow rays that also found it.
+    pub mis: Option<Mis>,
+}
+
+/// What a distribution ray carries for multiple importance sampling.
+#[derive(Clone, Copy, Debug)]
+pub struct Mis {
+    /// The density of the surface's distribution rays in the ray's
+    /// direction: the number drawn times the pdf, per steradian.
+    pub bsdf: f32,
+    /// The point the ray left.
+    pub origin: Vec3,
+    /// How many shadow rays that point sent to the background.
+    pub env_rays: u32,
 }
 
 impl Branch<'_> {
@@ -271,17 +281,25 @@ fn shade(
     sampler: &mut Sampler,
 ) -> SampledSpectrum {
     let Some(hit) = hit else {
-        // Leaving the scene inside an absorbing medium, nothing arrives.
+        // Leaving the scene inside an absorbing medium, nothing arrives; a
+        // distribution ray's background is weighed against the shadow rays
+        // that the point it left sent there
         let sigma = medium_sigma_a(scene, branch.media.top(), wl);
-        return scene.background.eval(ray.dir, wl) * beer_transmittance(sigma, f32::INFINITY);
+        let w = branch.mis.filter(|m| m.env_rays > 0).map_or(1.0, |m| {
+            let q = m.env_rays as f32 * scene.background.direction_pdf(ray.dir);
+            power_heuristic(m.bsdf, q)
+        });
+        return scene.background.eval(ray.dir, wl) * (beer_transmittance(sigma, f32::INFINITY) * w);
     };
     let (material, object) = match scene.surfaces[hit.prim as usize] {
         Surface::Emitter(light) => {
             let light = &scene.lights[light as usize];
             let sigma = medium_sigma_a(scene, branch.media.top(), wl);
             // A distribution ray's light, weighed against the shadow ray's
-            let w = branch.mis.map_or(1.0, |(p, origin)| {
-                light.pdf_li(origin).map_or(1.0, |q| power_heuristic(p, q))
+            let w = branch.mis.map_or(1.0, |m| {
+                light
+                    .pdf_li(m.origin)
+                    .map_or(1.0, |q| power_heuristic(m.bsdf, q))
             });
             return light.emitted(wl) * (beer_transmittance(sigma, hit.t) * w);
         }
@@ -328,7 +346,7 @@ fn shade(
                 si.n_geom,
                 s.wi,
                 s.distance,
-                index as u32,
+                Some(index as u32),
                 &si.media_towards(s.wi, branch.media),
                 wl,
                 sampler,
@@ -346,6 +364,14 @@ fn shade(
             }
             diffuse += f_d * li;
             specular += f_s * li;
+        }
+        let env_rays = env_rays(scene, branch);
+        if env_rays > 0 {
+            let (f_d, f_s, lit) =
+                background_light(scene, &si, &sh, branch, env_rays, rays, wl, sampler);
+            diffuse += f_d;
+            specular += f_s;
+            all_blocked &= !lit;
         }
         l += diffuse * w.kd + specular * w.ks;
 
@@ -461,6 +487,74 @@ fn glossy_rays(mat: &Material, branch: &Branch, w: &WhittedSettings) -> u32 {
     }
 }
 
+/// How many shadow rays a branch sends to the background at a surface
+/// with lobes: `env_samples` at the first surface it meets, one below a
+/// rough surface (as [`glossy_rays`]), none if the background is black.
+#[inline]
+fn env_rays(scene: &Scene, branch: &Branch) -> u32 {
+    let n = scene.settings.whitted.env_samples;
+    match (scene.emitters.background, branch.glossy) {
+        (false, _) => 0,
+        (true, false) => n,
+        (true, true) => n.min(1),
+    }
+}
+
+/// The background's light at `si` by `env_rays` shadow rays drawn from
+/// its importance sampling ([`crate::scene::Background::sample_direction`]):
+/// the diffuse and specular sums, each L f |cos θ| V / (n pdf), and whether
+/// any ray got through. At a rough surface that also draws `rays`
+/// distribution rays, both are weighed by the power heuristic.
+#[allow(clippy::too_many_arguments)]
+#[inline(never)]
+fn background_light(
+    scene: &Scene,
+    si: &SurfaceInteraction,
+    sh: &Shading,
+    branch: &Branch,
+    env_rays: u32,
+    rays: u32,
+    wl: &SampledWavelengths,
+    sampler: &mut Sampler,
+) -> (SampledSpectrum, SampledSpectrum, bool) {
+    let (mut diffuse, mut specular, mut lit) =
+        (SampledSpectrum::ZERO, SampledSpectrum::ZERO, false);
+    for _ in 0..env_rays {
+        let (wi, pdf) = scene.background.sample_direction(sampler.next_2d());
+        let cos_theta = wi.dot(si.n);
+        let above = cos_theta > 0.0 && wi.dot(si.n_geom) > 0.0;
+        if pdf <= 0.0 || (!above && !si.transmits_from(wi)) {
+            continue;
+        }
+        let media = si.media_towards(wi, branch.media);
+        let v = shadow::transmittance(
+            scene,
+            si.p,
+            si.n_geom,
+            wi,
+            f32::INFINITY,
+            None,
+            &media,
+            wl,
+            sampler,
+        );
+        if v.is_black() {
+            continue;
+        }
+        lit = true;
+        let (f_d, f_s) = si.mat.f(sh, wi, wl);
+        let q = env_rays as f32 * pdf;
+        let mut li = scene.background.eval(wi, wl) * v * (cos_theta.abs() / q);
+        if rays > 0 {
+            let weights = si.mat.lobe_weights(sh, wl);
+            li *= power_heuristic(q, rays as f32 * si.mat.pdf(sh, wi, weights, wl));
+        }
+        diffuse += f_d * li;
+        specular += f_s * li;
+    }
+    (diffuse, specular, lit)
+}
+
 /// The light a rough surface at `si` reflects or transmits from the rest
 /// of the scene: `rays` directions drawn from its BSDF at `sh`, each
 /// traced as a branch of weight f·|cos θ|/pdf / rays (times the scene's
@@ -497,7 +591,11 @@ fn distribution_rays(
             lane: branch.lane,
             path: None,
             glossy: true,
-            mis: Some((rays as f32 * s.pdf, si.p)),
+            mis: Some(Mis {
+                bsdf: rays as f32 * s.pdf,
+                origin: si.p,
+                env_rays: env_rays(scene, branch),
+            }),
         };
         l += weight * trace_or_terminate(scene, &child, wl, sampler);
     }

@@ -3,15 +3,17 @@
 //! Either a constant spectrum, or a simple sky: above the horizon the radiance
 //! blends from `horizon` to `zenith` with the sine of the elevation, below it
 //! is `ground` (the sky model of the lecture's "realistic termination colour"),
-//! with a sun disc if the scene gives one; or a procedural star field
-//! ([`StarField`]).
+//! with a sun disc if the scene gives one; a procedural star field
+//! ([`StarField`]); or an environment map ([`EnvMap`]).
 
+use super::envmap::EnvMap;
 use super::stars::StarField;
 use crate::geometry::sampling::uniform_sphere;
 use crate::geometry::Frame;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use glam::{DVec3, Vec2, Vec3};
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 /// The solid-angle density of a direction drawn uniformly over the sphere,
 /// sr⁻¹.
@@ -81,6 +83,8 @@ pub enum Background {
     },
     /// Stars on a black sky.
     Stars(StarField),
+    /// An equirectangular picture of the radiance from every direction.
+    EnvMap(Arc<EnvMap>),
 }
 
 impl Background {
@@ -102,6 +106,7 @@ impl Background {
                     && sun.as_ref().is_none_or(|s| black(&s.radiance))
             }
             Background::Stars(_) => false,
+            Background::EnvMap(map) => map.is_black(),
         }
     }
 
@@ -127,6 +132,7 @@ impl Background {
                         .map_or(0.0, |s| s.solid_angle() * s.radiance.integral())
             }
             Background::Stars(field) => field.radiant_integral(),
+            Background::EnvMap(map) => map.radiant_integral(),
         }
     }
 
@@ -135,9 +141,11 @@ impl Background {
     /// [`Background::direction_pdf`]): uniform over the sphere, except under
     /// a sky with a sun, where half the samples go uniformly into the sun's
     /// disc, a light far brighter than the rest of the sky and too small
-    /// (6.8·10⁻⁵ sr for the real Sun) for uniform samples to find.
+    /// (6.8·10⁻⁵ sr for the real Sun) for uniform samples to find; and an
+    /// environment map, which draws by its radiance ([`EnvMap::sample`]).
     pub fn sample_direction(&self, u: Vec2) -> (Vec3, f32) {
         match self {
+            Background::EnvMap(map) => map.sample(u),
             Background::Sky { sun: Some(sun), .. } => {
                 let dir = if u.x < SUN_SHARE {
                     sun.sample(Vec2::new(u.x / SUN_SHARE, u.y))
@@ -155,6 +163,7 @@ impl Background {
     /// uniform density and, inside the disc, the disc's.
     pub fn direction_pdf(&self, dir: Vec3) -> f32 {
         match self {
+            Background::EnvMap(map) => map.pdf(dir),
             Background::Sky { sun: Some(sun), .. } => {
                 let in_disc = if sun.covers(dir) {
                     SUN_SHARE / sun.solid_angle() as f32
@@ -190,6 +199,7 @@ impl Background {
                 }
             }
             Background::Stars(field) => field.eval(dir.as_dvec3().normalize(), wl),
+            Background::EnvMap(map) => map.eval(dir, wl),
         }
     }
 }

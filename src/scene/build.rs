@@ -26,6 +26,7 @@ use std::sync::Arc;
 
 mod atmosphere;
 mod black_hole;
+mod envmap;
 mod lights;
 mod material;
 mod numbers;
@@ -50,9 +51,12 @@ pub struct Context<'a> {
 /// Builds the scene; `file` is already deserialised.
 pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
     let root = KeyPath::root();
-    let settings = render_settings(&file.render, ctx, &root.key("render"))?;
+    let mut settings = render_settings(&file.render, ctx, &root.key("render"))?;
     let camera = camera(&file.camera, &root.key("camera"))?;
     let background = background(&file.background, ctx, &root.key("background"))?;
+    if let Some(n) = default_env_samples(&file.render.whitted, &background) {
+        settings.whitted.env_samples = n;
+    }
     let atmosphere = file
         .atmosphere
         .as_ref()
@@ -174,7 +178,6 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
     let accel_start = std::time::Instant::now();
     let accel = Accel::new(prims);
     let accel_seconds = accel_start.elapsed().as_secs_f64();
-    let mut settings = settings;
     if let Some(c) = settings.caustics.as_mut() {
         if c.radius == 0.0 {
             c.radius = auto_caustic_radius(&accel);
@@ -371,8 +374,26 @@ fn whitted_settings(w: &WhittedDef, ctx: &Context, path: &KeyPath) -> Result<Whi
             DispersionDef::Terminate => Dispersion::Terminate,
         },
         glossy_samples: int_in(w.glossy_samples, 1, 1024, &path.key("glossy_samples"))?,
+        env_samples: match w.env_samples {
+            Some(n) => int_in(n, 0, 1024, &path.key("env_samples"))?,
+            None => 0,
+        },
     })
 }
+
+/// The Whitted tree's shadow rays to the background when the scene does
+/// not say: [`ENV_SAMPLES`] for a background that is a light of its own
+/// (an environment map), none for the classic backgrounds, which the tree
+/// sees only as the colour of the rays that leave.
+fn default_env_samples(w: &WhittedDef, background: &Background) -> Option<u32> {
+    match (w.env_samples, background) {
+        (None, Background::EnvMap(_)) => Some(ENV_SAMPLES),
+        _ => None,
+    }
+}
+
+/// `env_samples` for an environment map when the scene gives none.
+const ENV_SAMPLES: u32 = 4;
 
 /// Refuses a film whose pixels would not fit in memory without a spectral
 /// film ([`film::check_film_memory`], docs/design.md §7); the command line

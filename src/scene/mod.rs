@@ -10,6 +10,7 @@ mod background;
 mod build;
 mod de;
 mod emitters;
+mod envmap;
 mod error;
 pub mod format;
 mod light;
@@ -18,6 +19,7 @@ mod stars;
 pub use background::{Background, Sun};
 pub use build::check_resolution;
 pub use emitters::{Emitter, Emitters};
+pub use envmap::EnvMap;
 use error::syntax_error;
 pub use error::{BuildError, KeyPath, Location, Locator, SceneError, Seg};
 pub use light::{Emission, Light, LightSample, SceneSphere};
@@ -229,6 +231,9 @@ pub struct WhittedSettings {
     /// The number of rays drawn from a rough surface's BSDF where a branch
     /// meets its first rough surface (one at later rough hits).
     pub glossy_samples: u32,
+    /// Shadow rays to the background from a surface with lobes, at a
+    /// branch's first such surface (one below a rough surface).
+    pub env_samples: u32,
 }
 
 /// What a ray carrying four wavelengths does at a dispersive refraction.

@@ -2,6 +2,7 @@
 //! BRDF against its definitions.
 
 use super::*;
+use crate::geometry::chi2::{critical, directions_chi2, Chi2};
 use crate::material::{
     Coated, CoatedBase, CoatingLayer, Conductor, Dielectric, Diffuse, FresnelModel, Interface,
     Phong, SoapFilm, ThicknessField, TrowbridgeReitz,
@@ -12,98 +13,22 @@ use crate::spectrum::Spectrum;
 use rand::{Rng, SeedableRng};
 use std::f32::consts::TAU;
 
-/// What Pearson's test found: the statistic, its degrees of freedom, the
-/// pdf's mass over the sphere and the fraction of samples drawn.
-struct Chi2 {
-    stat: f64,
-    dof: usize,
-    mass: f64,
-    drawn: f64,
-}
-
-/// Pearson's χ² test of `material`'s sampled directions against its pdf
-/// (as pbrt-v4's `bsdfs_test.cpp` and Mitsuba's `chi2.py` do): 24 × 24
-/// bins in (cos θ, φ) over the whole sphere about the normal (transmission
-/// included), expected counts from a 16 × 16 midpoint quadrature of the
-/// pdf in each bin (a refraction's Jacobian peaks sharply at grazing
-/// incidence, which 6 × 6 misses), bins expecting fewer than 5 pooled. `material` draws the
-/// directions, `claimed`'s pdf predicts them (the same material for the
-/// real test).
+/// Pearson's χ² test of `material`'s sampled directions at `at` against
+/// the pdf of `claimed` (the same material for the real test), over the
+/// whole sphere about the normal, transmission included
+/// ([`directions_chi2`]); every sample's reported pdf must be the
+/// mixture's at the direction drawn.
 fn chi2(material: &Material, claimed: &Material, at: Shading) -> Chi2 {
     let wl = SampledWavelengths::sample_visible(0.3);
     let weights = material.lobe_weights(&at, &wl);
-    let (nt, np) = (24, 24);
-    let samples = 300_000;
-    let bin = |w: Vec3| {
-        let phi = w.y.atan2(w.x).rem_euclid(2.0 * PI);
-        let i = (((w.z + 1.0) * 0.5 * nt as f32) as usize).min(nt - 1);
-        let j = ((phi / (2.0 * PI) * np as f32) as usize).min(np - 1);
-        i * np + j
-    };
-    let mut observed = vec![0f64; nt * np];
-    let mut drawn = 0usize;
-    let mut rng = rand_pcg::Pcg32::seed_from_u64(17);
-    for _ in 0..samples {
+    let draw = |rng: &mut rand_pcg::Pcg32| {
         let u = Vec2::new(rng.gen(), rng.gen());
-        if let Some(s) = material.sample_f(&at, &wl, rng.gen(), u) {
-            observed[bin(s.wi)] += 1.0;
-            drawn += 1;
-            // The reported pdf is the mixture's, at the direction drawn
-            let p = material.pdf(&at, s.wi, weights, &wl);
-            assert!((s.pdf - p).abs() <= 1e-4 * p.max(1.0), "{} vs {p}", s.pdf);
-        }
-    }
-    // Expected counts: ∫ pdf dω over each bin, dω = d(cos θ) dφ
-    let q = 16;
-    let mut expected = vec![0f64; nt * np];
-    let mut mass = 0.0;
-    let (dz, dphi) = (2.0 / nt as f64, 2.0 * std::f64::consts::PI / np as f64);
-    for i in 0..nt {
-        for j in 0..np {
-            let mut sum = 0.0;
-            for a in 0..q {
-                for b in 0..q {
-                    let ct = -1.0 + dz * (i as f64 + (a as f64 + 0.5) / q as f64);
-                    let phi = dphi * (j as f64 + (b as f64 + 0.5) / q as f64);
-                    let st = (1.0 - ct * ct).max(0.0).sqrt();
-                    let wi = Vec3::new((st * phi.cos()) as f32, (st * phi.sin()) as f32, ct as f32);
-                    sum += claimed.pdf(&at, wi, weights, &wl) as f64;
-                }
-            }
-            let p = sum / (q * q) as f64 * dz * dphi;
-            mass += p;
-            expected[i * np + j] = p * samples as f64;
-        }
-    }
-    // Pool small bins, then Pearson's statistic
-    let (mut stat, mut dof, mut pool_o, mut pool_e) = (0.0, 0usize, 0.0, 0.0);
-    for (o, e) in observed.iter().zip(&expected) {
-        if *e < 5.0 {
-            pool_o += o;
-            pool_e += e;
-            continue;
-        }
-        stat += (o - e).powi(2) / e;
-        dof += 1;
-    }
-    if pool_e >= 5.0 {
-        stat += (pool_o - pool_e).powi(2) / pool_e;
-        dof += 1;
-    }
-    Chi2 {
-        stat,
-        dof: dof.saturating_sub(1),
-        mass,
-        drawn: drawn as f64 / samples as f64,
-    }
-}
-
-/// The χ² value that a correct sampler exceeds with probability 10⁻⁴
-/// (Wilson & Hilferty 1931's normal approximation, z = 3.719).
-fn critical(dof: usize) -> f64 {
-    let k = dof as f64;
-    let z = 3.719;
-    k * (1.0 - 2.0 / (9.0 * k) + z * (2.0 / (9.0 * k)).sqrt()).powi(3)
+        let s = material.sample_f(&at, &wl, rng.gen(), u)?;
+        let p = material.pdf(&at, s.wi, weights, &wl);
+        assert!((s.pdf - p).abs() <= 1e-4 * p.max(1.0), "{} vs {p}", s.pdf);
+        Some(s.wi)
+    };
+    directions_chi2(300_000, draw, |w| claimed.pdf(&at, w, weights, &wl) as f64)
 }
 
 /// Asserts that `m`'s sampled directions at `at` pass [`chi2`] against its

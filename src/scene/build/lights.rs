@@ -18,6 +18,9 @@ pub(super) fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Re
             ("radius_deg", b.radius_deg.is_some()),
             ("brightness", b.brightness.is_some()),
             ("seed", b.seed.is_some()),
+            ("path", b.path.is_some()),
+            ("scale", b.scale.is_some()),
+            ("rotate", b.rotate.is_some()),
         ];
         for (key, present) in given {
             if present && !allowed.contains(&key) {
@@ -77,6 +80,10 @@ pub(super) fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Re
                 ground: opt_spectrum(&b.ground, 0.0, e, ctx, &path.key("ground"))?,
                 sun,
             })
+        }
+        BackgroundKind::Envmap => {
+            only(&["path", "scale", "rotate"])?;
+            super::envmap::envmap(b, ctx, path)
         }
         BackgroundKind::Stars => {
             only(&["count", "radius_deg", "brightness", "seed"])?;

@@ -96,7 +96,7 @@ fn read_png(file: &Path) -> std::result::Result<(usize, usize, Vec<[f32; 3]>), S
 }
 
 /// An OpenEXR's first layer with R, G and B channels (half or float).
-fn read_exr(file: &Path) -> std::result::Result<(usize, usize, Vec<[f32; 3]>), String> {
+pub(super) fn read_exr(file: &Path) -> std::result::Result<(usize, usize, Vec<[f32; 3]>), String> {
     use ::exr::prelude::{read_first_rgba_layer_from_file, MetaData};
     let meta = MetaData::read_from_file(file, false)
         .map_err(|e| format!("not a readable OpenEXR: {e}"))?;
@@ -123,7 +123,7 @@ fn read_exr(file: &Path) -> std::result::Result<(usize, usize, Vec<[f32; 3]>), S
 }
 
 /// Refuses pictures too large to hold as spectra.
-fn check_size(width: usize, height: usize) -> std::result::Result<(), String> {
+pub(super) fn check_size(width: usize, height: usize) -> std::result::Result<(), String> {
     match width.checked_mul(height) {
         Some(n) if n <= MAX_TEXELS => Ok(()),
         _ => Err(format!(

@@ -1,15 +1,16 @@
 //! What lights the scene: `[background]` (what rays that leave it see) and
 //! `[[lights]]`.
 
-use super::{SpectrumDef, Vec3Def};
+use super::{RotateDef, SpectrumDef, Vec3Def};
 use serde::Deserialize;
 
-/// `[background]`: a constant spectrum, or a simple sky.
+/// `[background]`: a constant spectrum, a simple sky, stars or an
+/// environment map.
 #[derive(Debug, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 #[serde(expecting = "a [background] table")]
 pub struct BackgroundDef {
-    /// `"constant"` (the default), `"sky"` or `"stars"`.
+    /// `"constant"` (the default), `"sky"`, `"stars"` or `"envmap"`.
     #[serde(rename = "type", default)]
     pub kind: BackgroundKind,
     /// Radiance of a constant background.
@@ -30,6 +31,13 @@ pub struct BackgroundDef {
     pub brightness: Option<f64>,
     /// Stars: seed of their places, colours and fluxes.
     pub seed: Option<i64>,
+    /// Envmap: the picture, an OpenEXR (RGB or spectral) or Radiance HDR
+    /// file, relative to the scene file.
+    pub path: Option<String>,
+    /// Envmap: multiplier of every texel (default 1).
+    pub scale: Option<f64>,
+    /// Envmap: a rotation of the map about the world's origin.
+    pub rotate: Option<RotateDef>,
 }
 
 /// `sun = { ... }` of a sky: a disc of uniform radiance.
@@ -56,6 +64,8 @@ pub enum BackgroundKind {
     Sky,
     /// A procedural star field.
     Stars,
+    /// An equirectangular environment map.
+    Envmap,
 }
 
 /// `[[lights]]`.

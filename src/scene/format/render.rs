@@ -137,6 +137,9 @@ pub struct WhittedDef {
     pub dispersion: DispersionDef,
     /// Rays drawn from a rough surface's BSDF at its first rough hit.
     pub glossy_samples: i64,
+    /// Shadow rays to the background from a surface with lobes (default 4
+    /// under an environment map, else 0).
+    pub env_samples: Option<i64>,
 }
 
 /// `dispersion = "split" | "terminate"`.
@@ -164,6 +167,7 @@ impl Default for WhittedDef {
             termination: TerminationDef::Background,
             dispersion: DispersionDef::Split,
             glossy_samples: 4,
+            env_samples: None,
         }
     }
 }

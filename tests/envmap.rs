@@ -1,0 +1,210 @@
+//! Environment maps through a render: a map that holds only a tiny sun
+//! lights a scene as the directional light of the same irradiance does,
+//! in both integrators; a constant map is the constant background; bad
+//! maps are refused with the file named.
+
+mod common;
+
+use common::test_dir::TestDir;
+use glam::DVec3;
+use newton::scene::parse_scene;
+use std::f64::consts::PI;
+
+/// The map's size: a texel spans 0.35°, a sun the size of a small lamp.
+const W: usize = 1024;
+const H: usize = 512;
+/// The sun's texel: θ = π (j + ½)/H = 39.9° from the zenith.
+const SUN: (usize, usize) = (300, 113);
+/// The sun's irradiance on a surface facing it, in units of D65 (Y = 1).
+const E: f64 = 2.0;
+
+/// The unit direction towards the centre of texel (i, j) (the map's
+/// convention: φ = 2π u from −z towards +x, θ = π v from +y).
+fn texel_direction(i: usize, j: usize) -> DVec3 {
+    let theta = PI * (j as f64 + 0.5) / H as f64;
+    let phi = 2.0 * PI * (i as f64 + 0.5) / W as f64;
+    DVec3::new(
+        theta.sin() * phi.sin(),
+        theta.cos(),
+        -theta.sin() * phi.cos(),
+    )
+}
+
+/// A scene of a diffuse sphere on a diffuse floor, seen from above, under
+/// `lighting` (TOML of a background or a light).
+fn scene_toml(integrator: &str, lighting: &str) -> String {
+    format!(
+        r#"
+[render]
+width = 48
+height = 32
+spp = 256
+integrator = "{integrator}"
+max_depth = 3
+[camera]
+type = "perspective"
+position = [0, 3, 3]
+look_at = [0, 0, 0]
+fov_deg = 50
+[materials.grey]
+type = "diffuse"
+reflectance = 0.5
+[[objects]]
+shape = {{ type = "sphere", center = [0, 0.5, 0], radius = 0.5 }}
+material = "grey"
+[[objects]]
+shape = {{ type = "plane", point = [0, 0, 0], normal = [0, 1, 0] }}
+material = "grey"
+{lighting}
+"#
+    )
+}
+
+/// The mean and its standard error (per channel) of each 8 × 8 block of a
+/// 48 × 32 picture.
+fn blocks(rgb: &[DVec3]) -> Vec<(DVec3, DVec3)> {
+    (0..24)
+        .map(|k| {
+            let (bx, by) = (k % 6 * 8, k / 6 * 8);
+            let px: Vec<DVec3> = (0..64)
+                .map(|i| rgb[(by + i / 8) * 48 + bx + i % 8])
+                .collect();
+            let mean = px.iter().copied().sum::<DVec3>() / 64.0;
+            let var = px.iter().map(|p| (*p - mean) * (*p - mean)).sum::<DVec3>() / 63.0;
+            (mean, (var / 64.0).powf(0.5))
+        })
+        .collect()
+}
+
+#[test]
+fn a_tiny_sun_in_a_map_lights_as_the_directional_light() {
+    // One texel of radiance V: bilinear interpolation spreads it over the
+    // texels around, whose integral over the sphere is V · 2π² sin θ /(W H)
+    // (to (π/H)² ≈ 4e-5 for the sin θ across them); V is chosen so that is
+    // E. Each 8 × 8 block of the two pictures (lit floor, sphere, shadow)
+    // agrees within 4 standard errors of the difference plus 0.5 %: the
+    // map's samples are noisier than the light's, since the radiance is
+    // bilinear across the texels the piecewise-constant density draws
+    // evenly. Measured at 256 samples: the whole pictures 0.07 % apart
+    // (path) and 0.03 % (ray tree), the worst block 2.2 % and 1.2 %; a light
+    // 1 % too bright fails the ray tree's blocks and comes within 0.2 % of
+    // the path tracer's bound
+    let dir = TestDir::new("envmap-sun");
+    let theta = PI * (SUN.1 as f64 + 0.5) / H as f64;
+    let v = E * (W * H) as f64 / (2.0 * PI * PI * theta.sin());
+    let sun = |x: usize, y: usize| {
+        let on = (x, y) == SUN;
+        let c = if on { v as f32 } else { 0.0 };
+        (c, c, c)
+    };
+    exr::prelude::write_rgb_file(dir.0.join("sun.exr"), W, H, sun).unwrap();
+    let d = -texel_direction(SUN.0, SUN.1);
+    let light = format!(
+        "[[lights]]\ntype = \"directional\"\ndirection = [{}, {}, {}]\n\
+         spectrum = {{ type = \"named\", name = \"D65\", scale = {E} }}\n",
+        d.x, d.y, d.z
+    );
+    let map = "[background]\ntype = \"envmap\"\npath = \"sun.exr\"\n";
+    for integrator in ["path", "whitted"] {
+        let render = |lighting: &str| {
+            let text = scene_toml(integrator, lighting);
+            let scene = parse_scene(&text, "sun.toml", &dir.0).unwrap_or_else(|e| panic!("{e}"));
+            blocks(&common::render_rgb(&scene))
+        };
+        let (a, b) = (render(map), render(&light));
+        let mut worst = 0.0f64;
+        for (k, ((a, sa), (b, sb))) in a.iter().zip(&b).enumerate() {
+            let se = (*sa * *sa + *sb * *sb).powf(0.5);
+            let bound = 4.0 * se + 0.005 * *b;
+            worst = worst.max(((*a - *b).abs() / *b).max_element());
+            assert!(
+                (*a - *b).abs().cmplt(bound).all(),
+                "{integrator} block {k}: map {a:.4} light {b:.4} (SE {se:.4})"
+            );
+        }
+        // Over the whole picture, the means within 4 standard errors and
+        // 0.3 % (the sin θ across the sun, the light's colour fit: 1e-4)
+        let whole = |b: &[(DVec3, DVec3)]| {
+            let mean = b.iter().map(|x| x.0).sum::<DVec3>() / 24.0;
+            let se = b.iter().map(|x| x.1 * x.1).sum::<DVec3>().powf(0.5) / 24.0;
+            (mean, se)
+        };
+        let ((ma, sa), (mb, sb)) = (whole(&a), whole(&b));
+        let bound = 4.0 * (sa * sa + sb * sb).powf(0.5) + 0.003 * mb;
+        assert!(
+            (ma - mb).abs().cmplt(bound).all(),
+            "{integrator}: map {ma:.5} light {mb:.5}"
+        );
+        eprintln!(
+            "{integrator}: whole picture off by {:.2} %, worst block {:.2} %",
+            100.0 * ((ma - mb) / mb).abs().max_element(),
+            100.0 * worst
+        );
+    }
+}
+
+#[test]
+fn a_constant_map_renders_as_the_constant_background() {
+    // A furnace of radiance 0.8 D65: a map of grey texels 0.8 and the
+    // constant background give the same picture, within the noise of the
+    // two estimates (4 standard errors of the difference of the means)
+    let dir = TestDir::new("envmap-constant");
+    exr::prelude::write_rgb_file(dir.0.join("grey.exr"), 16, 8, |_, _| (0.8f32, 0.8, 0.8)).unwrap();
+    let constant = "[background]\ntype = \"constant\"\n\
+                    spectrum = { type = \"named\", name = \"D65\", scale = 0.8 }\n";
+    let map = "[background]\ntype = \"envmap\"\npath = \"grey.exr\"\n";
+    let render = |lighting: &str| {
+        let scene = parse_scene(&scene_toml("path", lighting), "c.toml", &dir.0)
+            .unwrap_or_else(|e| panic!("{e}"));
+        common::render_rgb(&scene)
+    };
+    let (a, b) = (render(map), render(constant));
+    let n = a.len() as f64;
+    let mean = |p: &[DVec3]| p.iter().copied().sum::<DVec3>() / n;
+    let var = |p: &[DVec3], m: DVec3| p.iter().map(|x| (*x - m) * (*x - m)).sum::<DVec3>() / n;
+    let (ma, mb) = (mean(&a), mean(&b));
+    let se = ((var(&a, ma) + var(&b, mb)) / n).powf(0.5);
+    for c in 0..3 {
+        assert!(
+            (ma[c] - mb[c]).abs() < 4.0 * se[c] + 1e-6,
+            "map {ma:.5} background {mb:.5} (SE {se:.6})"
+        );
+    }
+}
+
+/// The error that building `text` in `dir` ends in.
+fn error(text: &str, dir: &TestDir) -> String {
+    match parse_scene(text, "bad.toml", &dir.0) {
+        Ok(_) => panic!("accepted"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn bad_maps_are_refused_naming_the_file() {
+    let dir = TestDir::new("envmap-errors");
+    dir.write("fake.exr", "not an exr").write("sky.png", "png?");
+    let cases = [
+        ("missing.exr", "no such picture file"),
+        ("fake.exr", "not an OpenEXR"),
+        ("sky.png", "valid: .exr"),
+    ];
+    for (file, why) in cases {
+        let text = scene_toml(
+            "path",
+            &format!("[background]\ntype = \"envmap\"\npath = \"{file}\"\n"),
+        );
+        let e = error(&text, &dir);
+        assert!(e.contains(file) && e.contains(why), "{e}");
+        assert!(e.contains("background.path"), "{e}");
+    }
+    let text = scene_toml("path", "[background]\ntype = \"envmap\"\n");
+    let e = error(&text, &dir);
+    assert!(e.contains("needs the path"), "{e}");
+    let text = scene_toml(
+        "path",
+        "[background]\ntype = \"envmap\"\npath = \"x.exr\"\nzenith = 1\n",
+    );
+    let e = error(&text, &dir);
+    assert!(e.contains("valid: path, scale, rotate"), "{e}");
+}
