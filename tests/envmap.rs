@@ -7,6 +7,7 @@ mod common;
 
 use common::test_dir::TestDir;
 use glam::DVec3;
+use newton::integrator::caustics::{photon_pass, PhotonSource};
 use newton::scene::parse_scene;
 use std::f64::consts::PI;
 
@@ -28,6 +29,26 @@ fn texel_direction(i: usize, j: usize) -> DVec3 {
         theta.cos(),
         -theta.sin() * phi.cos(),
     )
+}
+
+/// Writes the one-texel sun map into `dir`; returns the background that
+/// holds it and the directional light of the same irradiance, as TOML.
+fn sun_and_light(dir: &TestDir) -> (String, String) {
+    let theta = PI * (SUN.1 as f64 + 0.5) / H as f64;
+    let v = E * (W * H) as f64 / (2.0 * PI * PI * theta.sin());
+    let sun = |x: usize, y: usize| {
+        let c = if (x, y) == SUN { v as f32 } else { 0.0 };
+        (c, c, c)
+    };
+    exr::prelude::write_rgb_file(dir.0.join("sun.exr"), W, H, sun).unwrap();
+    let d = -texel_direction(SUN.0, SUN.1);
+    let light = format!(
+        "[[lights]]\ntype = \"directional\"\ndirection = [{}, {}, {}]\n\
+         spectrum = {{ type = \"named\", name = \"D65\", scale = {E} }}\n",
+        d.x, d.y, d.z
+    );
+    let map = "[background]\ntype = \"envmap\"\npath = \"sun.exr\"\n".to_string();
+    (map, light)
 }
 
 /// A scene of a diffuse sphere on a diffuse floor, seen from above, under
@@ -90,28 +111,14 @@ fn a_tiny_sun_in_a_map_lights_as_the_directional_light() {
     // 1 % too bright fails the ray tree's blocks and comes within 0.2 % of
     // the path tracer's bound
     let dir = TestDir::new("envmap-sun");
-    let theta = PI * (SUN.1 as f64 + 0.5) / H as f64;
-    let v = E * (W * H) as f64 / (2.0 * PI * PI * theta.sin());
-    let sun = |x: usize, y: usize| {
-        let on = (x, y) == SUN;
-        let c = if on { v as f32 } else { 0.0 };
-        (c, c, c)
-    };
-    exr::prelude::write_rgb_file(dir.0.join("sun.exr"), W, H, sun).unwrap();
-    let d = -texel_direction(SUN.0, SUN.1);
-    let light = format!(
-        "[[lights]]\ntype = \"directional\"\ndirection = [{}, {}, {}]\n\
-         spectrum = {{ type = \"named\", name = \"D65\", scale = {E} }}\n",
-        d.x, d.y, d.z
-    );
-    let map = "[background]\ntype = \"envmap\"\npath = \"sun.exr\"\n";
+    let (map, light) = sun_and_light(&dir);
     for integrator in ["path", "whitted"] {
         let render = |lighting: &str| {
             let text = scene_toml(integrator, lighting);
             let scene = parse_scene(&text, "sun.toml", &dir.0).unwrap_or_else(|e| panic!("{e}"));
             blocks(&common::render_rgb(&scene))
         };
-        let (a, b) = (render(map), render(&light));
+        let (a, b) = (render(&map), render(&light));
         let mut worst = 0.0f64;
         for (k, ((a, sa), (b, sb))) in a.iter().zip(&b).enumerate() {
             let se = (*sa * *sa + *sb * *sb).powf(0.5);
@@ -141,6 +148,60 @@ fn a_tiny_sun_in_a_map_lights_as_the_directional_light() {
             100.0 * worst
         );
     }
+}
+
+#[test]
+fn the_suns_photons_focus_through_glass_as_the_directional_lights() {
+    // A glass ball over the floor: the map's photons start from its
+    // importance-sampled directions, the light's from its own. The photons
+    // stored in the ball's caustic on the floor (within 0.6 m of where the
+    // sun's ray through the ball's centre meets it) carry the same
+    // power and land about the same place. Bounds: 3 % on the power
+    // (measured below 1 %: the caustic holds about 30 000 photons of each
+    // source, the map's of uneven power, for a standard error of about
+    // 0.8 %), 1 cm on the power-weighted centre (measured 1 to 3 mm). A map
+    // read mirrored or turned moves the caustic by metres
+    let dir = TestDir::new("envmap-caustic");
+    let (map, light) = sun_and_light(&dir);
+    let glass = r#"
+[render.caustics]
+enabled = true
+photons = 1000000
+[materials.glass]
+type = "dielectric"
+ior = 1.5
+[[objects]]
+shape = { type = "sphere", center = [-0.3, 0.7, 1.2], radius = 0.3 }
+material = "glass"
+"#;
+    let stored = |lighting: &str| {
+        let text = scene_toml("whitted", &format!("{lighting}{glass}"));
+        let scene = parse_scene(&text, "c.toml", &dir.0).unwrap_or_else(|e| panic!("{e}"));
+        let source = PhotonSource::new(&scene);
+        let axis = DVec3::new(-1.02, 0.0, 1.0);
+        let photons: Vec<_> = photon_pass(&scene, &source, 0, Vec::new())
+            .into_iter()
+            .filter(|p| (p.p.as_dvec3() - axis).length() < 0.6)
+            .collect();
+        let power: f64 = photons.iter().map(|p| p.power as f64).sum();
+        let centre = photons
+            .iter()
+            .map(|p| p.p.as_dvec3() * p.power as f64)
+            .sum::<DVec3>()
+            / power;
+        (power, centre)
+    };
+    let ((pa, ca), (pb, cb)) = (stored(&map), stored(&light));
+    eprintln!(
+        "photon power {pa:.4} against {pb:.4} ({:.2} %), centres {:.2} mm apart",
+        100.0 * (pa / pb - 1.0),
+        1000.0 * (ca - cb).length()
+    );
+    assert!(
+        pb > 0.0 && (pa / pb - 1.0).abs() < 0.03,
+        "{pa} against {pb}"
+    );
+    assert!((ca - cb).length() < 0.01, "{ca} against {cb}");
 }
 
 #[test]

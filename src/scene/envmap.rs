@@ -191,6 +191,34 @@ impl EnvMap {
         self.radiant_integral
     }
 
+    /// A spectrum that photons' wavelengths may follow: D65 for an RGB map
+    /// (the factor every texel shares), the mean of the texels for a
+    /// spectral one (`None` only if its spectra make no valid table).
+    pub fn wavelength_guide(&self) -> Option<Spectrum> {
+        match &self.texels {
+            Texels::Rgb { d65, .. } => Some(d65.clone()),
+            Texels::Spectral { lambda_nm, values } => {
+                let n = lambda_nm.len();
+                let texels = (values.len() / n).max(1) as f64;
+                let mut mean = vec![0.0f64; n];
+                for s in values.chunks_exact(n) {
+                    mean.iter_mut()
+                        .zip(s)
+                        .for_each(|(m, v)| *m += *v as f64 / texels);
+                }
+                let mean: Vec<f32> = mean.iter().map(|&m| m as f32).collect();
+                // Held beyond the ends, as the texels are
+                let mut l = lambda_nm.clone();
+                let mut v = mean;
+                l.insert(0, crate::spectrum::LAMBDA_MIN_NM.min(l[0] - 1.0));
+                v.insert(0, v[0]);
+                l.push(crate::spectrum::LAMBDA_MAX_NM.max(l[l.len() - 1] + 1.0));
+                v.push(v[v.len() - 1]);
+                Spectrum::tabulated(l, v).ok()
+            }
+        }
+    }
+
     /// The radiance arriving from `-dir` for a ray along the unit `dir`.
     pub fn eval(&self, dir: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
         let (u, v) = self.uv(dir);

@@ -1,11 +1,16 @@
 //! Where photons come from: a light chosen in proportion to its power, a
 //! wavelength from that light's spectrum, and a ray from
-//! [`Light::sample_emission`].
+//! [`Light::sample_emission`]; or an environment map, a light at infinity
+//! whose photons come from its importance-sampled directions (the classic
+//! backgrounds emit none: they light nothing in the ray tree).
 
 use super::super::media::{media_at, MediumStack};
-use crate::scene::{Light, Scene, SceneSphere};
-use crate::spectrum::{Spectrum, LAMBDA_MAX_NM, LAMBDA_MIN_NM};
-use glam::{Vec2, Vec3};
+use crate::geometry::sampling::uniform_disc;
+use crate::geometry::Frame;
+use crate::scene::{Background, Emission, EnvMap, Light, Scene, SceneSphere};
+use crate::spectrum::{SampledWavelengths, Spectrum, LAMBDA_MAX_NM, LAMBDA_MIN_NM};
+use glam::{Vec2, Vec3, Vec4};
+use std::f32::consts::PI;
 
 /// Number of 1 nm intervals of the wavelength tables, 360–830 nm.
 const BINS: usize = (LAMBDA_MAX_NM - LAMBDA_MIN_NM) as usize;
@@ -57,10 +62,19 @@ impl WavelengthTable {
     }
 }
 
+/// What a photon leaves from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Source {
+    /// The light of this index in the scene.
+    Light(u32),
+    /// The environment map.
+    EnvMap,
+}
+
 /// One light that emits photons.
 #[derive(Clone, Debug)]
 struct Emitter {
-    light: u32,
+    source: Source,
     wavelengths: WavelengthTable,
     /// The media its photons start in.
     media: MediumStack,
@@ -125,10 +139,23 @@ impl PhotonSource {
             power += p;
             cdf.push(power);
             emitters.push(Emitter {
-                light: i as u32,
+                source: Source::Light(i as u32),
                 wavelengths,
                 media,
             });
+        }
+        if let Background::EnvMap(map) = &scene.background {
+            // Φ = π R² ∫∫ L dω dλ, as for the light sampler (pbrt-v4 §12.5)
+            let p = std::f64::consts::PI * (sphere.radius as f64).powi(2) * map.radiant_integral();
+            if let (true, Some(guide)) = (p > 0.0 && p.is_finite(), map.wavelength_guide()) {
+                power += p;
+                cdf.push(power);
+                emitters.push(Emitter {
+                    source: Source::EnvMap,
+                    wavelengths: WavelengthTable::new(&guide),
+                    media: MediumStack::EMPTY,
+                });
+            }
         }
         for c in &mut cdf {
             *c /= power.max(f64::MIN_POSITIVE);
@@ -171,10 +198,19 @@ impl PhotonSource {
             - 1;
         let e = &self.emitters[k];
         let p_light = self.cdf[k + 1] - self.cdf[k];
-        let light = &scene.lights[e.light as usize];
         let (lambda_nm, p_lambda) = e.wavelengths.sample(u_lambda);
-        let s = light.emission_spectrum()?.eval(lambda_nm);
-        let em = light.sample_emission(u_pos, u_dir, &self.scene)?;
+        // The ray and the emitted radiance (or intensity) at λ
+        let (em, s) = match e.source {
+            Source::Light(i) => {
+                let light = &scene.lights[i as usize];
+                let s = light.emission_spectrum()?.eval(lambda_nm);
+                (light.sample_emission(u_pos, u_dir, &self.scene)?, s)
+            }
+            Source::EnvMap => match &scene.background {
+                Background::EnvMap(map) => from_envmap(map, lambda_nm, u_pos, u_dir, &self.scene)?,
+                _ => return None,
+            },
+        };
         let power = em.weight as f64 * s as f64 / (p_lambda as f64 * p_light);
         if !(power > 0.0 && power.is_finite()) {
             return None;
@@ -188,6 +224,37 @@ impl PhotonSource {
             media: e.media,
         })
     }
+}
+
+/// A photon of wavelength `lambda_nm` from the map: a direction ω towards
+/// it drawn by its importance sampling, a start on the disc of the scene's
+/// radius R facing it outside the scene (as a directional light's), the
+/// weight π R² / p(ω) and the radiance L(ω, λ).
+fn from_envmap(
+    map: &EnvMap,
+    lambda_nm: f32,
+    u_pos: Vec2,
+    u_dir: Vec2,
+    scene: &SceneSphere,
+) -> Option<(Emission, f32)> {
+    let (to_map, pdf) = map.sample(u_dir);
+    if pdf <= 0.0 {
+        return None;
+    }
+    let wl = SampledWavelengths {
+        lambda: Vec4::splat(lambda_nm),
+        pdf: Vec4::ONE,
+    };
+    let radiance = map.eval(to_map, &wl).0.x;
+    let d = uniform_disc(u_pos) * scene.radius;
+    let frame = Frame::from_normal(to_map);
+    let em = Emission {
+        origin: scene.center + to_map * scene.radius + frame.s * d.x + frame.t * d.y,
+        dir: -to_map,
+        normal: None,
+        weight: PI * scene.radius * scene.radius / pdf,
+    };
+    Some((em, radiance))
 }
 
 #[cfg(test)]
