@@ -1734,7 +1734,7 @@ fn roughness_of_one_element() {
         &dir.render(&[]),
         "scene.toml:23:13",
         "materials.metal.roughness",
-        &["a GGX α (a number) or two, [α_u, α_v]"],
+        &["invalid length 1, expected a GGX α (a number), two [α_u, α_v], or a roughness map"],
     );
 }
 

@@ -140,7 +140,7 @@ fn rough_and_smooth(args: &BenchArgs) -> Result<(), Failure> {
     let mut path = parse(name, source)?;
     for m in &mut path.materials {
         if let Material::Conductor(c) = m {
-            c.roughness = Some(TrowbridgeReitz::new(0.25, 0.25));
+            c.roughness = Some(TrowbridgeReitz::new(0.25, 0.25).into());
         }
     }
     bench_scene(

@@ -14,7 +14,7 @@ use crate::geometry::{Ray, INSIDE_PROBE};
 use crate::material::{Interface, Material};
 use crate::scene::{Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
-use glam::Vec3;
+use glam::{Vec2, Vec3};
 
 /// Deepest nesting tracked; an object entered beyond it is ignored (its
 /// interface still refracts, but the medium inside is taken as the one outside).
@@ -195,16 +195,16 @@ impl Crossing {
         SampledSpectrum(self.n_transmitted.0 / self.n_incident.0)
     }
 
-    /// What the material at the hit `p` of object `object` is told about
-    /// this crossing by a ray at `cos_theta_i` to the normal on its side,
-    /// arriving `from_outside` or not, with or without total internal
-    /// reflection (`tir`).
+    /// What the material at the hit `p` (surface coordinates `uv`) of
+    /// object `object` is told about this crossing by a ray at
+    /// `cos_theta_i` to the normal on its side, arriving `from_outside` or
+    /// not, with or without total internal reflection (`tir`).
     #[inline]
     pub fn interface(
         &self,
         scene: &Scene,
         object: u32,
-        p: Vec3,
+        (p, uv): (Vec3, Vec2),
         cos_theta_i: f32,
         from_outside: bool,
         tir: bool,
@@ -216,6 +216,7 @@ impl Crossing {
             from_outside,
             tir,
             p_object: scene.object_frames[object as usize].inv_point(p),
+            uv,
         }
     }
 }

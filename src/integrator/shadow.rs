@@ -111,7 +111,8 @@ pub fn transmittance(
             Crossing::sheet(scene, &media, wl)
         };
         v *= beer_transmittance(medium_sigma_a(scene, c.before, wl), h.t);
-        let at = c.interface(scene, object, h.p, h.n_geom.dot(wi).abs(), entering, false);
+        let cos = h.n_geom.dot(wi).abs();
+        let at = c.interface(scene, object, (h.p, h.uv), cos, entering, false);
         v *= mat.shadow_transmittance(&at, wl);
         media = c.after;
         if v.is_black() {

@@ -30,7 +30,7 @@
 //! Every `match` on [`Material`] here and in `mod.rs` names every variant,
 //! so that the compiler lists what a new material must answer.
 
-use super::microfacet::TrowbridgeReitz;
+use super::scalar_map::Roughness;
 use super::Material;
 use crate::geometry::sampling::{cone_direction, cosine_hemisphere};
 use crate::geometry::Frame;
@@ -228,8 +228,9 @@ impl Material {
         self.microfacets().is_some()
     }
 
-    /// The microfacet distribution of a rough surface.
-    pub fn microfacets(&self) -> Option<&TrowbridgeReitz> {
+    /// The roughness of a rough surface (its microfacet distribution, or
+    /// a map of it).
+    pub fn microfacets(&self) -> Option<&Roughness> {
         match self {
             Material::Conductor(m) => m.roughness.as_ref(),
             Material::Dielectric(m) => m.roughness.as_ref(),
@@ -244,7 +245,7 @@ impl Material {
     /// tangent and bitangent, so that its shading frame must follow the
     /// surface's tangent ∂p/∂u.
     pub fn is_anisotropic(&self) -> bool {
-        self.microfacets().is_some_and(|d| d.alpha_x != d.alpha_y)
+        self.microfacets().is_some_and(Roughness::is_anisotropic)
     }
 
     /// The lobes f(wo, wi), as the diffuse and the glossy part (sr⁻¹), for

@@ -38,6 +38,7 @@
 use super::bsdf::{BsdfFlags, Shading};
 use super::microfacet::{RoughInterface, TrowbridgeReitz};
 use super::multiple_scattering::{conductor_factor, dielectric_factor};
+use super::scalar_map::{microfacets_at, Roughness};
 use super::{Conductor, Dielectric, Interface, Split, ThicknessField};
 use crate::optics::thin_film::{multilayer4, ComplexIor4, Layer4};
 use crate::optics::IorModel;
@@ -78,7 +79,7 @@ pub struct Coated {
     pub layers: Vec<CoatingLayer>,
     /// The microfacet distribution of a rough coated surface (the layers
     /// follow the microfacets); `None` for a smooth one.
-    pub roughness: Option<TrowbridgeReitz>,
+    pub roughness: Option<Roughness>,
     /// Whether the rough stack gives back the light lost between its
     /// microfacets (`multiple_scattering.rs`).
     pub multiple_scattering: bool,
@@ -101,6 +102,12 @@ impl Coated {
             CoatedBase::Dielectric(d) => d.sigma_a(wl),
             CoatedBase::Conductor(_) => SampledSpectrum::ZERO,
         }
+    }
+
+    /// True if a layer's thickness varies with the surface coordinates (a
+    /// map).
+    pub fn uses_uv(&self) -> bool {
+        self.layers.iter().any(|l| l.thickness.uses_uv())
     }
 
     /// True for a dielectric base, which light can enter.
@@ -131,7 +138,7 @@ impl Coated {
         for (slot, layer) in stack.iter_mut().zip(&self.layers[..count]) {
             *slot = Layer4 {
                 ior: ComplexIor4::new(layer.ior.sample(wl).0, layer.k.sample(wl).0),
-                thickness_nm: layer.thickness.thickness_nm(at.p_object),
+                thickness_nm: layer.thickness.thickness_nm(at.p_object, at.uv),
             };
         }
         let stack = &mut stack[..count];
@@ -178,6 +185,7 @@ impl Coated {
                     from_outside: at.from_outside,
                     tir,
                     p_object: at.p_object,
+                    uv: at.uv,
                 };
                 self.split(&interface, wl)
             },
@@ -188,14 +196,14 @@ impl Coated {
     /// The rough stack's f(wo, wi), sr⁻¹ (zero for a smooth one).
     #[inline]
     pub fn f(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
         if wo.z <= 0.0 || wi.z == 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let single = self.rough(d, at, wl).f(wo, wi);
+        let single = self.rough(&d, at, wl).f(wo, wi);
         if !self.multiple_scattering {
             return single;
         }
@@ -209,25 +217,27 @@ impl Coated {
                     from_outside: at.from_outside,
                     tir: false,
                     p_object: at.p_object,
+                    uv: at.uv,
                 };
-                single * conductor_factor(d, wo, self.split(&normal, wl).reflect)
+                single * conductor_factor(&d, wo, self.split(&normal, wl).reflect)
             }
             // The bare base's albedo: a lossless stack also sends all the
             // light on, only split differently between R and T
-            CoatedBase::Dielectric(_) => single * dielectric_factor(d, wo, at.eta),
+            CoatedBase::Dielectric(_) => single * dielectric_factor(&d, wo, at.eta),
         }
     }
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     pub fn pdf(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> f32 {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
         if wo.z <= 0.0 {
             return 0.0;
         }
-        self.rough(d, at, wl).pdf(wo, wi)
+        let rough = self.rough(&d, at, wl);
+        rough.pdf(wo, wi)
     }
 
     /// A direction drawn from the rough stack, with whether it was
@@ -239,12 +249,12 @@ impl Coated {
         u_choice: f32,
         u: Vec2,
     ) -> Option<(Vec3, BsdfFlags)> {
-        let d = self.roughness.as_ref()?;
+        let d = microfacets_at(&self.roughness, at.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;
         }
-        let (wi, transmitted) = self.rough(d, at, wl).sample(wo, u_choice, u)?;
+        let (wi, transmitted) = self.rough(&d, at, wl).sample(wo, u_choice, u)?;
         let side = if transmitted {
             BsdfFlags::TRANSMISSION
         } else {
@@ -288,6 +298,7 @@ mod tests {
             from_outside,
             tir: false,
             p_object: Vec3::ZERO,
+            uv: Vec2::ZERO,
         }
     }
 

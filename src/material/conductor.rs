@@ -37,8 +37,8 @@
 //! ```
 
 use super::bsdf::Shading;
-use super::microfacet::TrowbridgeReitz;
 use super::multiple_scattering::conductor_factor;
+use super::scalar_map::{microfacets_at, Roughness};
 use crate::optics::fr_conductor4;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use glam::{Vec2, Vec3};
@@ -52,7 +52,7 @@ pub struct Conductor {
     pub k: Spectrum,
     /// The microfacet distribution of a rough metal; `None` for a smooth
     /// one (a delta reflection).
-    pub roughness: Option<TrowbridgeReitz>,
+    pub roughness: Option<Roughness>,
     /// Whether the rough lobe gives back the light lost between its
     /// microfacets (`multiple_scattering.rs`).
     pub multiple_scattering: bool,
@@ -73,7 +73,7 @@ impl Conductor {
     /// reflection is a delta, or below the surface).
     #[inline]
     pub fn f(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let Some(m) = &self.roughness else {
+        let Some(m) = microfacets_at(&self.roughness, at.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -84,13 +84,13 @@ impl Conductor {
         if !self.multiple_scattering {
             return single;
         }
-        single * conductor_factor(m, wo, self.reflectance(1.0, at.n_incident, wl))
+        single * conductor_factor(&m, wo, self.reflectance(1.0, at.n_incident, wl))
     }
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     #[inline]
     pub fn pdf(&self, at: &Shading, wi: Vec3) -> f32 {
-        let Some(m) = &self.roughness else {
+        let Some(m) = microfacets_at(&self.roughness, at.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -105,7 +105,7 @@ impl Conductor {
     /// metal.
     #[inline]
     pub fn sample(&self, at: &Shading, u: Vec2) -> Option<Vec3> {
-        let m = self.roughness.as_ref()?;
+        let m = microfacets_at(&self.roughness, at.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;

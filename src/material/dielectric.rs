@@ -51,6 +51,7 @@
 use super::bsdf::{BsdfFlags, Shading};
 use super::microfacet::{RoughInterface, TrowbridgeReitz};
 use super::multiple_scattering::dielectric_factor;
+use super::scalar_map::{microfacets_at, Roughness};
 use super::Split;
 use crate::optics::{fr_dielectric4, fr_schlick4, IorModel};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
@@ -77,7 +78,7 @@ pub struct Dielectric {
     pub fresnel: FresnelModel,
     /// The microfacet distribution of a rough interface; `None` for a
     /// smooth one (delta reflection and refraction).
-    pub roughness: Option<TrowbridgeReitz>,
+    pub roughness: Option<Roughness>,
     /// Whether the rough interface gives back the light lost between its
     /// microfacets (`multiple_scattering.rs`).
     pub multiple_scattering: bool,
@@ -137,42 +138,43 @@ impl Dielectric {
     /// The rough interface's f(wo, wi), sr⁻¹ (zero for a smooth interface).
     #[inline]
     pub fn f(&self, at: &Shading, wi: Vec3) -> SampledSpectrum {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
         if wo.z <= 0.0 || wi.z == 0.0 {
             return SampledSpectrum::ZERO;
         }
-        let single = self.rough(d, at).f(wo, wi);
+        let single = self.rough(&d, at).f(wo, wi);
         if !self.multiple_scattering {
             return single;
         }
-        single * dielectric_factor(d, wo, at.eta)
+        single * dielectric_factor(&d, wo, at.eta)
     }
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     pub fn pdf(&self, at: &Shading, wi: Vec3) -> f32 {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
         if wo.z <= 0.0 {
             return 0.0;
         }
-        self.rough(d, at).pdf(wo, wi)
+        let rough = self.rough(&d, at);
+        rough.pdf(wo, wi)
     }
 
     /// A direction drawn from the rough interface (`u` for the microfacet,
     /// `u_choice` for reflection or refraction), with which of the two it
     /// is; `None` where it is lost.
     pub fn sample(&self, at: &Shading, u_choice: f32, u: Vec2) -> Option<(Vec3, BsdfFlags)> {
-        let d = self.roughness.as_ref()?;
+        let d = microfacets_at(&self.roughness, at.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;
         }
-        let (wi, transmitted) = self.rough(d, at).sample(wo, u_choice, u)?;
+        let (wi, transmitted) = self.rough(&d, at).sample(wo, u_choice, u)?;
         let side = if transmitted {
             BsdfFlags::TRANSMISSION
         } else {

@@ -47,6 +47,7 @@
 use super::bsdf::{BsdfFlags, BsdfSample, Shading};
 use super::microfacet::{RoughInterface, TrowbridgeReitz};
 use super::multiple_scattering::{conductor_factor, dielectric_factor};
+use super::scalar_map::{microfacets_at, Roughness};
 use super::{Coated, Conductor, Dielectric, Diffuse, Interface, Split};
 use crate::geometry::sampling::{cosine_hemisphere, power_heuristic};
 use crate::optics::refract;
@@ -160,8 +161,8 @@ impl Layered {
         }
     }
 
-    /// The coat's microfacets; `None` for a smooth coat.
-    pub fn coat_roughness(&self) -> Option<&TrowbridgeReitz> {
+    /// The coat's roughness; `None` for a smooth coat.
+    pub fn coat_roughness(&self) -> Option<&Roughness> {
         match &self.coat {
             Coat::Dielectric(d) => d.roughness.as_ref(),
             Coat::Filmed(c) => c.roughness.as_ref(),
@@ -175,17 +176,24 @@ impl Layered {
         self.coat_roughness().is_none() && smooth_base
     }
 
-    /// The microfacets that shape the lobe: the coat's, else the base's.
-    pub fn microfacets(&self) -> Option<&TrowbridgeReitz> {
+    /// The roughness that shapes the lobe: the coat's, else the base's.
+    pub fn microfacets(&self) -> Option<&Roughness> {
         self.coat_roughness().or(match &self.base {
             LayeredBase::Conductor(c) => c.roughness.as_ref(),
             LayeredBase::Diffuse(_) => None,
         })
     }
 
-    /// True if the base varies with the surface coordinates.
+    /// True if the base's colour, a roughness or a film's thickness varies
+    /// with the surface coordinates.
     pub fn uses_uv(&self) -> bool {
-        matches!(&self.base, LayeredBase::Diffuse(d) if d.checker.is_some() || d.texture.is_some())
+        let map = |r: Option<&Roughness>| r.is_some_and(Roughness::uses_uv);
+        let base = match &self.base {
+            LayeredBase::Diffuse(d) => d.checker.is_some() || d.texture.is_some(),
+            LayeredBase::Conductor(c) => map(c.roughness.as_ref()),
+        };
+        let films = matches!(&self.coat, Coat::Filmed(c) if c.uses_uv());
+        base || films || map(self.coat_roughness())
     }
 
     /// The lobe's weight for the integrators' choice between it and the
@@ -197,7 +205,7 @@ impl Layered {
         }
         let cos = at.wo.dot(at.n()).max(0.0);
         let n_coat = self.dielectric().ior(wl);
-        let s = self.coat_split(true, cos, at.n_incident, n_coat, at.p_object, wl);
+        let s = self.coat_split(true, cos, at.n_incident, n_coat, (at.p_object, at.uv), wl);
         1.0 - s.reflect.average()
     }
 
@@ -262,21 +270,24 @@ impl Layered {
             return Split::NONE;
         }
         let n_coat = self.dielectric().ior(wl);
-        let s = self.coat_split(true, at.cos_theta_i, at.n_incident, n_coat, at.p_object, wl);
+        let point = (at.p_object, at.uv);
+        let s = self.coat_split(true, at.cos_theta_i, at.n_incident, n_coat, point, wl);
         Split {
             reflect: s.reflect,
             transmit: SampledSpectrum::ZERO,
         }
     }
 
-    /// The coat's R and T at cos θ from above (outside) or below.
+    /// The coat's R and T at cos θ from above (outside) or below, at the
+    /// object-frame point and surface coordinates `(p_object, uv)` (where
+    /// its films' thicknesses are looked up).
     fn coat_split(
         &self,
         from_above: bool,
         cos: f32,
         n_outside: SampledSpectrum,
         n_coat: SampledSpectrum,
-        p_object: Vec3,
+        (p_object, uv): (Vec3, Vec2),
         wl: &SampledWavelengths,
     ) -> Split {
         let (n_i, n_t) = if from_above {
@@ -296,6 +307,7 @@ impl Layered {
                     from_outside: from_above,
                     tir,
                     p_object,
+                    uv,
                 },
                 wl,
             ),
@@ -349,8 +361,15 @@ impl Walk<'_> {
 
     fn coat_split(&self, from_above: bool, cos: f32) -> Split {
         let (n_outside, n_coat) = (self.n_outside, self.n_coat);
+        let point = (self.p_object, self.uv);
         self.layered
-            .coat_split(from_above, cos, n_outside, n_coat, self.p_object, self.wl)
+            .coat_split(from_above, cos, n_outside, n_coat, point, self.wl)
+    }
+
+    /// The coat's microfacets at the walk's point; `None` for a smooth coat.
+    #[inline]
+    fn coat_microfacets(&self) -> Option<TrowbridgeReitz> {
+        self.layered.coat_roughness().map(|r| r.at(self.uv))
     }
 
     /// The coat as a rough interface seen from `from_above`'s side (the
@@ -408,7 +427,7 @@ impl Walk<'_> {
 
     /// The coat's f(wo, wi), either side (zero for a smooth coat).
     fn coat_f(&self, wo: Vec3, wi: Vec3) -> SampledSpectrum {
-        let Some(d) = self.layered.coat_roughness() else {
+        let Some(d) = self.coat_microfacets() else {
             return SampledSpectrum::ZERO;
         };
         let above = wo.z > 0.0;
@@ -417,12 +436,13 @@ impl Walk<'_> {
         } else {
             (flip(wo), flip(wi))
         };
-        self.rough_coat(d, above, Only::Any).f(wo, wi) * self.coat_compensation(d, wo, above)
+        let coat = self.rough_coat(&d, above, Only::Any);
+        coat.f(wo, wi) * self.coat_compensation(&d, wo, above)
     }
 
     /// The density of [`Self::coat_sample`] drawing `wi` under `only`.
     fn coat_pdf(&self, wo: Vec3, wi: Vec3, only: Only) -> f32 {
-        let Some(d) = self.layered.coat_roughness() else {
+        let Some(d) = self.coat_microfacets() else {
             return 0.0;
         };
         let above = wo.z > 0.0;
@@ -431,7 +451,8 @@ impl Walk<'_> {
         } else {
             (flip(wo), flip(wi))
         };
-        self.rough_coat(d, above, only).pdf(wo, wi)
+        let coat = self.rough_coat(&d, above, only);
+        coat.pdf(wo, wi)
     }
 
     /// A direction drawn at the coat from `wo` (either side) under `only`.
@@ -439,7 +460,7 @@ impl Walk<'_> {
         let above = wo.z > 0.0;
         let wo_up = if above { wo } else { flip(wo) };
         let back = |w: Vec3| if above { w } else { flip(w) };
-        let Some(d) = self.layered.coat_roughness() else {
+        let Some(d) = self.coat_microfacets() else {
             return self
                 .smooth_coat_sample(wo_up, above, only, uc)
                 .map(|s| Step {
@@ -447,10 +468,10 @@ impl Walk<'_> {
                     ..s
                 });
         };
-        let (wi, _) = self.rough_coat(d, above, only).sample(wo_up, uc, u)?;
-        let f = self.rough_coat(d, above, Only::Any).f(wo_up, wi)
-            * self.coat_compensation(d, wo_up, above);
-        let pdf = self.rough_coat(d, above, only).pdf(wo_up, wi);
+        let (wi, _) = self.rough_coat(&d, above, only).sample(wo_up, uc, u)?;
+        let f = self.rough_coat(&d, above, Only::Any).f(wo_up, wi)
+            * self.coat_compensation(&d, wo_up, above);
+        let pdf = self.rough_coat(&d, above, only).pdf(wo_up, wi);
         (pdf > 0.0 && pdf.is_finite()).then_some(Step {
             wi: back(wi),
             f,
@@ -504,11 +525,11 @@ impl Walk<'_> {
         match &self.layered.base {
             LayeredBase::Diffuse(m) => m.eval(self.uv, self.wl),
             LayeredBase::Conductor(c) => {
-                let Some(d) = &c.roughness else {
+                let Some(d) = microfacets_at(&c.roughness, self.uv) else {
                     return SampledSpectrum::ZERO;
                 };
                 match d.reflection(wo, wi) {
-                    Some((f, cos_m)) => self.metal_f(c, d, wo, cos_m) * f,
+                    Some((f, cos_m)) => self.metal_f(c, &d, wo, cos_m) * f,
                     None => SampledSpectrum::ZERO,
                 }
             }
@@ -532,7 +553,7 @@ impl Walk<'_> {
         }
         match &self.layered.base {
             LayeredBase::Diffuse(_) => wi.z * FRAC_1_PI,
-            LayeredBase::Conductor(c) => match &c.roughness {
+            LayeredBase::Conductor(c) => match microfacets_at(&c.roughness, self.uv) {
                 Some(d) => d.reflection_pdf(wo, wi),
                 None => 0.0,
             },
@@ -558,7 +579,7 @@ impl Walk<'_> {
                     pdf: wi.z * FRAC_1_PI,
                 })
             }
-            LayeredBase::Conductor(c) => match &c.roughness {
+            LayeredBase::Conductor(c) => match microfacets_at(&c.roughness, self.uv) {
                 None => Some(Step {
                     wi: Vec3::new(-wo.x, -wo.y, wo.z),
                     f: c.reflectance(wo.z, self.n_coat, self.wl) / wo.z,
@@ -570,7 +591,7 @@ impl Walk<'_> {
                     let pdf = d.reflection_pdf(wo, wi);
                     (pdf > 0.0).then(|| Step {
                         wi,
-                        f: self.metal_f(c, d, wo, wo.dot(wm)) * f,
+                        f: self.metal_f(c, &d, wo, wo.dot(wm)) * f,
                         pdf,
                     })
                 }

@@ -34,6 +34,7 @@ mod mirror;
 mod multiple_scattering;
 mod noise;
 mod phong;
+mod scalar_map;
 mod soap_film;
 mod texture;
 mod thickness;
@@ -49,6 +50,7 @@ pub use microfacet::{TrowbridgeReitz, SMOOTH_ALPHA};
 pub use mirror::Mirror;
 pub use noise::{PerlinNoise, MAX_OCTAVES, NOISE_BOUND, NOISE_LIPSCHITZ};
 pub use phong::Phong;
+pub use scalar_map::{microfacets_at, Roughness, ScalarTexture};
 pub use soap_film::SoapFilm;
 pub use texture::{ImageTexture, UvTransform, Wrap};
 pub use thickness::{
@@ -133,17 +135,19 @@ impl Material {
     }
 
     /// True if the material varies with the surface coordinates `uv` (a
-    /// checkerboard); surfaces of other materials need not compute them.
+    /// checkerboard, an image texture, a roughness or thickness map);
+    /// surfaces of other materials need not compute them.
     pub fn uses_uv(&self) -> bool {
+        let map = |r: &Option<Roughness>| r.as_ref().is_some_and(Roughness::uses_uv);
         match self {
             Material::Diffuse(m) => m.checker.is_some() || m.texture.is_some(),
             Material::Phong(m) => m.checker.is_some() || m.texture.is_some(),
             Material::Layered(m) => m.uses_uv(),
-            Material::Mirror(_)
-            | Material::Dielectric(_)
-            | Material::Conductor(_)
-            | Material::SoapFilm(_)
-            | Material::Coated(_) => false,
+            Material::Dielectric(m) => map(&m.roughness),
+            Material::Conductor(m) => map(&m.roughness),
+            Material::SoapFilm(m) => map(&m.roughness) || m.thickness.uses_uv(),
+            Material::Coated(m) => map(&m.roughness) || m.uses_uv(),
+            Material::Mirror(_) => false,
         }
     }
 
@@ -259,6 +263,9 @@ pub struct Interface {
     pub tir: bool,
     /// The hit point in the object's own frame (before its `transform`), m.
     pub p_object: Vec3,
+    /// The hit's surface coordinates (see [`crate::geometry::Hit::uv`]),
+    /// where thickness maps are looked up.
+    pub uv: Vec2,
 }
 
 impl Interface {

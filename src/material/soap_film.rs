@@ -48,6 +48,7 @@
 
 use super::bsdf::Shading;
 use super::microfacet::{RoughInterface, TrowbridgeReitz};
+use super::scalar_map::{microfacets_at, Roughness};
 use super::{Interface, Split, ThicknessField};
 use crate::optics::thin_film::{free_standing_film_reflectance4, thin_film4, ComplexIor4};
 use crate::optics::IorModel;
@@ -71,6 +72,7 @@ fn flat_at(at: &Shading, cos_theta_i: f32) -> Interface {
         from_outside: at.from_outside,
         tir: false,
         p_object: at.p_object,
+        uv: at.uv,
     }
 }
 
@@ -100,7 +102,7 @@ pub struct SoapFilm {
     /// closed form of the lossless symmetric film, T = 1 − R.
     pub lossless: bool,
     /// The microfacets of a crumpled film; `None` for a smooth one.
-    pub roughness: Option<TrowbridgeReitz>,
+    pub roughness: Option<Roughness>,
 }
 
 impl SoapFilm {
@@ -110,7 +112,7 @@ impl SoapFilm {
     /// lobe).
     #[inline]
     pub fn split(&self, at: &Interface, wl: &SampledWavelengths) -> Split {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return self.smooth_split(at, wl);
         };
         let alpha = (d.alpha_x * d.alpha_y).sqrt();
@@ -160,19 +162,20 @@ impl SoapFilm {
     /// The rough film's reflection f(wo, wi), sr⁻¹ (zero for a smooth film
     /// and below the surface).
     pub fn f(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
         if wo.z <= 0.0 || wi.z <= 0.0 {
             return SampledSpectrum::ZERO;
         }
-        self.rough(d, at, wl).f(wo, wi)
+        let rough = self.rough(&d, at, wl);
+        rough.f(wo, wi)
     }
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     pub fn pdf(&self, at: &Shading, wi: Vec3) -> f32 {
-        let Some(d) = &self.roughness else {
+        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -185,7 +188,7 @@ impl SoapFilm {
     /// A direction reflected about a visible microfacet normal; `None`
     /// below the surface or for a smooth film.
     pub fn sample(&self, at: &Shading, u: Vec2) -> Option<Vec3> {
-        let d = self.roughness.as_ref()?;
+        let d = microfacets_at(&self.roughness, at.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;
@@ -211,7 +214,7 @@ impl SoapFilm {
     fn smooth_split(&self, at: &Interface, wl: &SampledWavelengths) -> Split {
         let n0 = at.n_incident.0;
         let n1 = self.ior.sample(wl).0;
-        let d = self.thickness.thickness_nm(at.p_object);
+        let d = self.thickness.thickness_nm(at.p_object, at.uv);
         if self.lossless {
             if let Some(r) = free_standing_film_reflectance4(n0, n1, d, at.cos_theta_i, wl.lambda) {
                 let reflect = SampledSpectrum(r);
@@ -261,6 +264,7 @@ mod tests {
             from_outside: true,
             tir: false,
             p_object: Vec3::ZERO,
+            uv: Vec2::ZERO,
         }
     }
 

@@ -81,7 +81,9 @@
 //! ```
 
 use super::noise::{PerlinNoise, MAX_OCTAVES};
-use glam::Vec3;
+use super::scalar_map::ScalarTexture;
+use glam::{Vec2, Vec3};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Default drainage exponent: h ∝ √x for rigid surfaces (Mysels, Shinoda &
@@ -194,14 +196,19 @@ pub enum BaseField {
         /// Height of the bottom of the film in the object frame, m.
         y_bottom_m: f32,
     },
+    /// A map over the surface's (u, v) whose texels are thicknesses, nm
+    /// (`material::scalar_map`).
+    Image(Arc<ScalarTexture>),
 }
 
 impl BaseField {
-    /// The base thickness at `p` (object frame, m), nm.
+    /// The base thickness at `p` (object frame, m) and surface coordinates
+    /// `uv`, nm.
     #[inline]
-    fn eval(&self, p: Vec3) -> f32 {
+    fn eval(&self, p: Vec3, uv: Vec2) -> f32 {
         match *self {
             BaseField::Constant { nm } => nm,
+            BaseField::Image(ref map) => map.sample(uv),
             BaseField::Linear {
                 from_nm,
                 to_nm,
@@ -484,6 +491,24 @@ impl ThicknessField {
         }))
     }
 
+    /// A thickness map: `map`'s texels in nm, each finite and ≥ 0.
+    pub fn image(map: ScalarTexture) -> Result<Self, ThicknessError> {
+        let (min, max) = map.range();
+        if min < 0.0 {
+            return Err(ThicknessError::new(
+                "path",
+                "a map of thicknesses ≥ 0 nm",
+                format!("texels from {min} to {max} nm"),
+            ));
+        }
+        Ok(Self::from_base(BaseField::Image(Arc::new(map))))
+    }
+
+    /// True if the thickness varies with the surface coordinates (a map).
+    pub fn uses_uv(&self) -> bool {
+        matches!(self.base, BaseField::Image(_))
+    }
+
     /// This field with `swirl` added on top of the base.
     pub fn with_swirl(mut self, swirl: Swirl) -> Self {
         self.swirl = Some(swirl);
@@ -517,10 +542,11 @@ impl ThicknessField {
         self.black_film.as_ref()
     }
 
-    /// The film thickness at `p` (object frame, m), nm, ≥ 0.
+    /// The film thickness at `p` (object frame, m) and surface coordinates
+    /// `uv` (which only a map reads), nm, ≥ 0.
     #[inline]
-    pub fn thickness_nm(&self, p: Vec3) -> f32 {
-        let mut d = self.base.eval(p);
+    pub fn thickness_nm(&self, p: Vec3, uv: Vec2) -> f32 {
+        let mut d = self.base.eval(p, uv);
         if let Some(swirl) = &self.swirl {
             d += swirl.offset_nm(p);
         }

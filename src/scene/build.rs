@@ -29,6 +29,7 @@ mod black_hole;
 mod lights;
 mod material;
 mod numbers;
+mod scalar_map;
 mod shapes;
 mod spectra;
 mod texture;

@@ -151,7 +151,7 @@ fn rough_metal(name: &str, alpha_x: f32, alpha_y: f32) -> Conductor {
     Conductor {
         eta: eta.clone(),
         k: k.clone(),
-        roughness: Some(TrowbridgeReitz::new(alpha_x, alpha_y)),
+        roughness: Some(TrowbridgeReitz::new(alpha_x, alpha_y).into()),
         multiple_scattering: false,
     }
 }
@@ -264,7 +264,7 @@ fn sampling_weight_is_fresnel_times_g2_over_g1() {
     // f32: 1e-4 relative.
     let wl = SampledWavelengths::sample_visible(0.1);
     let c = rough_metal("Cu", 0.35, 0.35);
-    let d = c.roughness.unwrap();
+    let d = TrowbridgeReitz::new(0.35, 0.35);
     let m = Material::Conductor(c.clone());
     let wo = dir(1.1, 0.4);
     let at = Shading::about_z(wo);
@@ -362,7 +362,7 @@ fn rough_glass(alpha: f32) -> Material {
         ior: Ior::constant(1.5).unwrap().into(),
         sigma_a_per_m: Spectrum::constant(0.0).unwrap(),
         fresnel: FresnelModel::Exact,
-        roughness: Some(TrowbridgeReitz::new(alpha, alpha)),
+        roughness: Some(TrowbridgeReitz::new(alpha, alpha).into()),
         multiple_scattering: false,
     })
 }

@@ -19,7 +19,7 @@ fn plastic_compensated(alpha: f32, rho: f32, multiple_scattering: bool) -> Layer
             ior: Ior::constant(1.5).unwrap().into(),
             sigma_a_per_m: Spectrum::constant(0.0).unwrap(),
             fresnel: super::super::FresnelModel::Exact,
-            roughness: (alpha > 0.0).then(|| TrowbridgeReitz::new(alpha, alpha)),
+            roughness: (alpha > 0.0).then(|| TrowbridgeReitz::new(alpha, alpha).into()),
             multiple_scattering,
         }),
         base: LayeredBase::Diffuse(Diffuse::new(Spectrum::constant(rho).unwrap())),
@@ -238,7 +238,7 @@ fn the_walks_samples_follow_its_f_direction_by_direction() {
         base: LayeredBase::Conductor(Conductor {
             eta: Spectrum::constant(0.2).unwrap(),
             k: Spectrum::constant(3.0).unwrap(),
-            roughness: Some(TrowbridgeReitz::new(0.2, 0.2)),
+            roughness: Some(TrowbridgeReitz::new(0.2, 0.2).into()),
             multiple_scattering: false,
         }),
         ..plastic(0.3, 0.5)

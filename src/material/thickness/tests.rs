@@ -16,12 +16,12 @@ fn close(a: f32, b: f32) -> bool {
 fn constant_is_the_same_everywhere() {
     let f = ThicknessField::constant(420.0).unwrap();
     for p in [Vec3::ZERO, Vec3::new(1e3, -2.0, 5.0), Vec3::splat(-7.5)] {
-        assert_eq!(f.thickness_nm(p), 420.0);
+        assert_eq!(f.thickness_nm(p, Vec2::ZERO), 420.0);
     }
     assert_eq!(
         ThicknessField::constant(0.0)
             .unwrap()
-            .thickness_nm(Vec3::ONE),
+            .thickness_nm(Vec3::ONE, Vec2::ZERO),
         0.0
     );
 }
@@ -34,22 +34,22 @@ fn wedge_hits_its_ends_and_is_linear_between() {
     let by_points = ThicknessField::linear_between(0.0, 1500.0, a, b).unwrap();
     let by_axis = ThicknessField::linear(0.0, 1500.0, a, Vec3::X * 5.0, 2.0).unwrap();
     for f in [&by_points, &by_axis] {
-        assert!(close(f.thickness_nm(a), 0.0));
-        assert!(close(f.thickness_nm(b), 1500.0));
+        assert!(close(f.thickness_nm(a, Vec2::ZERO), 0.0));
+        assert!(close(f.thickness_nm(b, Vec2::ZERO), 1500.0));
         for i in 0..=20 {
             let t = i as f32 / 20.0;
             // Offsets across the axis do not matter (planes of constant d).
             let p = a.lerp(b, t) + Vec3::new(0.0, 0.7, -0.4);
-            assert!(close(f.thickness_nm(p), 1500.0 * t), "t = {t}");
+            assert!(close(f.thickness_nm(p, Vec2::ZERO), 1500.0 * t), "t = {t}");
         }
         // Clamped beyond the ends.
-        assert!(close(f.thickness_nm(a - Vec3::X * 3.0), 0.0));
-        assert!(close(f.thickness_nm(b + Vec3::X * 3.0), 1500.0));
+        assert!(close(f.thickness_nm(a - Vec3::X * 3.0, Vec2::ZERO), 0.0));
+        assert!(close(f.thickness_nm(b + Vec3::X * 3.0, Vec2::ZERO), 1500.0));
     }
     // A decreasing wedge along a diagonal.
     let (p0, p1) = (Vec3::new(0.0, 1.0, 2.0), Vec3::new(3.0, -1.0, 0.5));
     let f = ThicknessField::linear_between(900.0, 100.0, p0, p1).unwrap();
-    assert!(close(f.thickness_nm(p0.lerp(p1, 0.25)), 700.0));
+    assert!(close(f.thickness_nm(p0.lerp(p1, 0.25), Vec2::ZERO), 700.0));
 }
 
 #[test]
@@ -57,7 +57,7 @@ fn drainage_follows_the_power_law() {
     let (top, bottom, y_top, y_bottom) = (20.0, 980.0, 0.6, -0.4);
     for exponent in [DRAINAGE_EXPONENT, 1.0, 2.5] {
         let f = ThicknessField::drainage(top, bottom, exponent, y_top, y_bottom).unwrap();
-        let at = |y: f32| f.thickness_nm(Vec3::new(0.3, y, -0.2));
+        let at = |y: f32| f.thickness_nm(Vec3::new(0.3, y, -0.2), Vec2::ZERO);
         assert!(close(at(y_top), top));
         assert!(close(at(y_bottom), bottom));
         // Midpoint: s = 1/2.
@@ -79,7 +79,8 @@ fn drainage_follows_the_power_law() {
     let ys: Vec<f32> = (0..=50).map(|i| y_top - i as f32 * 0.02).collect();
     assert!(ys
         .windows(2)
-        .all(|w| f.thickness_nm(Vec3::Y * w[1]) > f.thickness_nm(Vec3::Y * w[0])));
+        .all(|w| f.thickness_nm(Vec3::Y * w[1], Vec2::ZERO)
+            > f.thickness_nm(Vec3::Y * w[0], Vec2::ZERO)));
 }
 
 #[test]
@@ -90,7 +91,10 @@ fn zero_amplitude_swirl_changes_nothing() {
     let mut rng = Pcg64::seed_from_u64(1);
     for _ in 0..1000 {
         let p = Vec3::new(rng.gen(), rng.gen_range(-1.0..1.0), rng.gen());
-        assert_eq!(f.thickness_nm(p), base.thickness_nm(p));
+        assert_eq!(
+            f.thickness_nm(p, Vec2::ZERO),
+            base.thickness_nm(p, Vec2::ZERO)
+        );
     }
 }
 
@@ -107,9 +111,9 @@ fn swirl_is_bounded_deterministic_and_seeded() {
     let (mut min, mut max, mut differ) = (f32::MAX, f32::MIN, 0);
     for _ in 0..20_000 {
         let p = Vec3::new(rng.gen(), rng.gen(), rng.gen()) * 4.0 - Vec3::splat(2.0);
-        let d = a.thickness_nm(p);
-        assert_eq!(d, b.thickness_nm(p));
-        differ += (d != c.thickness_nm(p)) as u32;
+        let d = a.thickness_nm(p, Vec2::ZERO);
+        assert_eq!(d, b.thickness_nm(p, Vec2::ZERO));
+        differ += (d != c.thickness_nm(p, Vec2::ZERO)) as u32;
         // fbm stays within NOISE_BOUND, so the offset within amplitude·bound.
         assert!(
             (d - 600.0).abs() <= amplitude * NOISE_BOUND + TOL_NM,
@@ -139,7 +143,10 @@ fn swirl_is_the_warped_fbm() {
             let q = p / scale;
             let warped = q + warp * noise.fbm3(q, octaves.min(WARP_OCTAVES));
             let expected = 1000.0 + amplitude * noise.fbm(warped, octaves);
-            assert!(close(f.thickness_nm(p), expected), "warp {warp} at {p}");
+            assert!(
+                close(f.thickness_nm(p, Vec2::ZERO), expected),
+                "warp {warp} at {p}"
+            );
         }
     }
 }
@@ -159,7 +166,8 @@ fn swirl_is_continuous() {
     let mut rng = Pcg64::seed_from_u64(3);
     for _ in 0..5_000 {
         let p = Vec3::new(rng.gen(), rng.gen(), rng.gen());
-        let change = (f.thickness_nm(p + Vec3::X * step) - f.thickness_nm(p)).abs();
+        let change =
+            (f.thickness_nm(p + Vec3::X * step, Vec2::ZERO) - f.thickness_nm(p, Vec2::ZERO)).abs();
         // Plus f32 rounding of a ~500 nm value.
         assert!(change <= lipschitz * step + 2e-4, "jump {change} nm at {p}");
     }
@@ -173,7 +181,7 @@ fn thickness_is_never_negative() {
     let mut rng = Pcg64::seed_from_u64(4);
     let mut zeros = 0;
     for _ in 0..10_000 {
-        let d = f.thickness_nm(Vec3::new(rng.gen(), rng.gen(), rng.gen()));
+        let d = f.thickness_nm(Vec3::new(rng.gen(), rng.gen(), rng.gen()), Vec2::ZERO);
         assert!(d >= 0.0);
         zeros += (d == 0.0) as u32;
     }
@@ -181,7 +189,7 @@ fn thickness_is_never_negative() {
     // A NaN point (a caller's bug) still gives a finite thickness ≥ 0.
     let drainage = ThicknessField::drainage(5.0, 50.0, 0.5, 1.0, 0.0).unwrap();
     for field in [&f, &drainage] {
-        let d = field.thickness_nm(Vec3::NAN);
+        let d = field.thickness_nm(Vec3::NAN, Vec2::ZERO);
         assert!(d.is_finite() && d >= 0.0, "d = {d}");
     }
 }
@@ -195,17 +203,17 @@ fn black_film_replaces_thin_film_with_a_sharp_border() {
     let f = ThicknessField::linear(0.0, 100.0, Vec3::ZERO, Vec3::X, 1.0)
         .unwrap()
         .with_black_film(black);
-    assert_eq!(f.thickness_nm(Vec3::ZERO), 10.0);
-    assert_eq!(f.thickness_nm(Vec3::X * 0.1), 10.0);
-    assert_eq!(f.thickness_nm(Vec3::X * 0.2999), 10.0);
+    assert_eq!(f.thickness_nm(Vec3::ZERO, Vec2::ZERO), 10.0);
+    assert_eq!(f.thickness_nm(Vec3::X * 0.1, Vec2::ZERO), 10.0);
+    assert_eq!(f.thickness_nm(Vec3::X * 0.2999, Vec2::ZERO), 10.0);
     // No ramp: just past the border it is the film itself.
-    assert!(close(f.thickness_nm(Vec3::X * 0.3001), 30.01));
-    assert!(close(f.thickness_nm(Vec3::X * 0.5), 50.0));
+    assert!(close(f.thickness_nm(Vec3::X * 0.3001, Vec2::ZERO), 30.01));
+    assert!(close(f.thickness_nm(Vec3::X * 0.5, Vec2::ZERO), 50.0));
     // At exactly the threshold the film is not black.
     let at = ThicknessField::constant(30.0)
         .unwrap()
         .with_black_film(black);
-    assert_eq!(at.thickness_nm(Vec3::ZERO), 30.0);
+    assert_eq!(at.thickness_nm(Vec3::ZERO, Vec2::ZERO), 30.0);
     // Applied after the swirl: every result is black or ≥ threshold.
     let swirl = Swirl::new(60.0, 0.1, 2, SWIRL_OCTAVES, SWIRL_WARP).unwrap();
     let swirled = ThicknessField::constant(40.0)
@@ -215,7 +223,7 @@ fn black_film_replaces_thin_film_with_a_sharp_border() {
     let mut rng = Pcg64::seed_from_u64(5);
     let mut blacks = 0;
     for _ in 0..5_000 {
-        let d = swirled.thickness_nm(Vec3::new(rng.gen(), rng.gen(), rng.gen()));
+        let d = swirled.thickness_nm(Vec3::new(rng.gen(), rng.gen(), rng.gen()), Vec2::ZERO);
         assert!(d == 10.0 || d >= 30.0, "d = {d}");
         blacks += (d == 10.0) as u32;
     }

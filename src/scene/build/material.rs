@@ -3,7 +3,6 @@
 //! thickness tables they use.
 
 use super::*;
-use crate::material::TrowbridgeReitz;
 use crate::material::{
     BlackFilm, Checker, Coat, Coated, CoatedBase, CoatingLayer, Conductor, Dielectric, Diffuse,
     FresnelModel, ImageTexture, Layered, LayeredBase, Mirror, Phong, SoapFilm, Swirl,
@@ -11,13 +10,18 @@ use crate::material::{
     DEFAULT_MAX_DEPTH, DRAINAGE_EXPONENT, MAX_LAYERS, MAX_OCTAVES, SMOOTH_ALPHA, SWIRL_OCTAVES,
     SWIRL_WARP,
 };
+use crate::material::{Roughness, TrowbridgeReitz};
 use crate::optics::{named_ior, Ior, IorModel, GLASS_NAMES};
 use crate::spectrum::metals::{named_conductor, METAL_NAMES};
 
-/// The microfacet distribution of a `roughness` key (GGX α in [0, 1], or
-/// two along the tangent and bitangent); `None` for a smooth surface (both
+/// The roughness of a `roughness` key (GGX α in [0, 1], two along the
+/// tangent and bitangent, or a map); `None` for a smooth surface (both
 /// below [`SMOOTH_ALPHA`]; the default is 0).
-fn microfacets(alpha: &Option<RoughnessDef>, path: &KeyPath) -> Result<Option<TrowbridgeReitz>> {
+fn microfacets(
+    alpha: &Option<RoughnessDef>,
+    ctx: &Context,
+    path: &KeyPath,
+) -> Result<Option<Roughness>> {
     let one = |a: f64, path: &KeyPath| {
         let a = non_negative(a, path)?;
         if a > 1.0 {
@@ -37,8 +41,11 @@ fn microfacets(alpha: &Option<RoughnessDef>, path: &KeyPath) -> Result<Option<Tr
         Some(RoughnessDef::Anisotropic([u, v])) => {
             (one(*u, &path.index(0))?, one(*v, &path.index(1))?)
         }
+        Some(RoughnessDef::Map(table)) => {
+            return Ok(Some(scalar_map::roughness_map(table, ctx, path)?));
+        }
     };
-    Ok((ax.max(ay) >= SMOOTH_ALPHA).then(|| TrowbridgeReitz::new(ax, ay)))
+    Ok((ax.max(ay) >= SMOOTH_ALPHA).then(|| TrowbridgeReitz::new(ax, ay).into()))
 }
 
 /// A diffuse colour key (`key` of the material at `path`, default 0.5):
@@ -139,7 +146,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
                 Some(FresnelDef::Schlick) => FresnelModel::Schlick,
                 _ => FresnelModel::Exact,
             },
-            roughness: microfacets(roughness, &path.key("roughness"))?,
+            roughness: microfacets(roughness, ctx, &path.key("roughness"))?,
             multiple_scattering: multiple_scattering.unwrap_or(false),
         }),
         MaterialDef::Conductor {
@@ -150,7 +157,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             multiple_scattering,
         } => {
             let multiple_scattering = multiple_scattering.unwrap_or(false);
-            let roughness = microfacets(roughness, &path.key("roughness"))?;
+            let roughness = microfacets(roughness, ctx, &path.key("roughness"))?;
             let c = Role::Coefficient;
             match (metal, eta, k) {
                 (Some(name), None, None) => {
@@ -207,8 +214,8 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
                 },
                 lossless: k.max_value() == 0.0,
                 k,
-                thickness: thickness(t, &path.key("thickness"))?,
-                roughness: microfacets(roughness, &path.key("roughness"))?,
+                thickness: thickness(t, ctx, &path.key("thickness"))?,
+                roughness: microfacets(roughness, ctx, &path.key("roughness"))?,
             }))
         }
         MaterialDef::Coated {
@@ -249,14 +256,14 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
                     Ok(CoatingLayer {
                         ior: dispersive_ior(&Some(l.ior.clone()), ctx, &p.key("ior"))?,
                         k: opt_spectrum(&l.k, 0.0, Role::Coefficient, ctx, &p.key("k"))?,
-                        thickness: thickness(&l.thickness, &p.key("thickness"))?,
+                        thickness: thickness(&l.thickness, ctx, &p.key("thickness"))?,
                     })
                 })
                 .collect::<Result<Vec<_>>>()?;
             Material::Coated(Coated {
                 base,
                 layers,
-                roughness: microfacets(roughness, &path.key("roughness"))?,
+                roughness: microfacets(roughness, ctx, &path.key("roughness"))?,
                 multiple_scattering: multiple_scattering.unwrap_or(false),
             })
         }
@@ -336,7 +343,7 @@ fn at_least_one(n: &Option<u32>, default: u32, path: &KeyPath) -> Result<u32> {
 }
 
 /// A film thickness field (nm) from a number or a thickness table.
-fn thickness(def: &ThicknessDef, path: &KeyPath) -> Result<ThicknessField> {
+fn thickness(def: &ThicknessDef, ctx: &Context, path: &KeyPath) -> Result<ThicknessField> {
     // ThicknessError names a parameter relative to the table, e.g.
     // "swirl.scale_m"; the scene error puts the table's path in front
     let wrap = |e: ThicknessError| {
@@ -422,6 +429,30 @@ fn thickness(def: &ThicknessDef, path: &KeyPath) -> Result<ThicknessField> {
             swirl,
             black_film,
         ),
+        ThicknessTable::Image {
+            path: file,
+            channel,
+            encoding,
+            black_nm,
+            white_nm,
+            uv_scale,
+            uv_offset,
+            uv_rotate_deg,
+            wrap: wrap_def,
+            swirl,
+            black_film,
+        } => {
+            let image = scalar_map::MapImage {
+                file,
+                channel: *channel,
+                encoding: *encoding,
+                uv: (*uv_scale, *uv_offset, *uv_rotate_deg),
+                wrap: *wrap_def,
+            };
+            let ends = (*black_nm, *white_nm);
+            let field = scalar_map::thickness_map(&image, ends, ctx, path)?;
+            (Ok(field), swirl, black_film)
+        }
     };
     let mut field = field.map_err(wrap)?;
     if let Some(sw) = swirl {

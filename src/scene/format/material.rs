@@ -1,7 +1,7 @@
 //! Materials (`[materials.<name>]`), their thin-film layers and thickness
 //! fields, and the `ior` key of dielectrics and films.
 
-use super::{NumberOrTable, SpectrumDef, Vec3Def};
+use super::{NumberOrTable, SpectrumDef, Vec3Def, WrapDef, NUMBER_OR_TABLE};
 use serde::de::{self, SeqAccess, Visitor};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
@@ -192,6 +192,59 @@ pub enum ThicknessTable {
         /// The black film below a threshold.
         black_film: Option<BlackFilmDef>,
     },
+    /// A thickness map: an image whose black is `black_nm` and white
+    /// `white_nm` (`material::scalar_map`).
+    Image {
+        /// A PNG (8 or 16 bit) or OpenEXR file, relative to the scene file.
+        path: String,
+        /// Which channel; the grey of a grey image by default.
+        channel: Option<ChannelDef>,
+        /// How a PNG's values are encoded; linear by default.
+        encoding: Option<EncodingDef>,
+        /// Thickness where the channel is 0, nm.
+        black_nm: f64,
+        /// Thickness where the channel is 1, nm.
+        white_nm: f64,
+        /// Multipliers of (u, v).
+        uv_scale: Option<[f64; 2]>,
+        /// Added to (u, v) after scaling and rotating.
+        uv_offset: Option<[f64; 2]>,
+        /// Rotation of (u, v), degrees counter-clockwise.
+        uv_rotate_deg: Option<f64>,
+        /// Beyond the picture: repeat (the default) or clamp.
+        wrap: Option<WrapDef>,
+        /// Swirling variation added to the base.
+        swirl: Option<SwirlDef>,
+        /// The black film below a threshold.
+        black_film: Option<BlackFilmDef>,
+    },
+}
+
+/// The channel of an image a scalar map reads.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ChannelDef {
+    /// Red.
+    R,
+    /// Green.
+    G,
+    /// Blue.
+    B,
+    /// Alpha.
+    A,
+    /// Luminance Y of the linear values (a grey image's grey, an OpenEXR's
+    /// `Y` channel).
+    Y,
+}
+
+/// How a PNG's values encode a scalar map's.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EncodingDef {
+    /// The stored value over its maximum, as it is.
+    Linear,
+    /// Decoded by the sRGB curve (IEC 61966-2-1) first.
+    Srgb,
 }
 
 /// `swirl = { amplitude_nm, scale_m, seed, octaves, warp }`.
@@ -226,7 +279,7 @@ impl<'de> Deserialize<'de> for ThicknessDef {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
         NumberOrTable {
             expecting: "a thickness in nm or a thickness table with type = \"constant\", \
-                        \"linear\" or \"drainage\"",
+                        \"linear\", \"drainage\" or \"image\"",
             number: ThicknessDef::Number,
             table: ThicknessDef::Table,
             word: None,
@@ -329,14 +382,45 @@ pub enum FresnelDef {
     Schlick,
 }
 
-/// `roughness = α` (isotropic) or `[α_u, α_v]` (along the surface's tangent
-/// and bitangent).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// `roughness = α` (isotropic), `[α_u, α_v]` (along the surface's tangent
+/// and bitangent) or a roughness map table.
+#[derive(Debug, Clone)]
 pub enum RoughnessDef {
     /// One GGX α.
     Isotropic(f64),
     /// α_u, α_v.
     Anisotropic([f64; 2]),
+    /// α over the surface.
+    Map(RoughnessTable),
+}
+
+/// The table forms of a roughness.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[serde(expecting = "a roughness table with a type, e.g. { type = \"image\", path = \"…\" }")]
+pub enum RoughnessTable {
+    /// A roughness map: an image whose black is α = `black` and white
+    /// α = `white` (`material::scalar_map`).
+    Image {
+        /// A PNG (8 or 16 bit) or OpenEXR file, relative to the scene file.
+        path: String,
+        /// Which channel; the grey of a grey image by default.
+        channel: Option<ChannelDef>,
+        /// How a PNG's values are encoded; linear by default.
+        encoding: Option<EncodingDef>,
+        /// α where the channel is 0; 0 by default.
+        black: Option<f64>,
+        /// α where the channel is 1; 1 by default.
+        white: Option<f64>,
+        /// Multipliers of (u, v).
+        uv_scale: Option<[f64; 2]>,
+        /// Added to (u, v) after scaling and rotating.
+        uv_offset: Option<[f64; 2]>,
+        /// Rotation of (u, v), degrees counter-clockwise.
+        uv_rotate_deg: Option<f64>,
+        /// Beyond the picture: repeat (the default) or clamp.
+        wrap: Option<WrapDef>,
+    },
 }
 
 impl<'de> Deserialize<'de> for RoughnessDef {
@@ -346,7 +430,10 @@ impl<'de> Deserialize<'de> for RoughnessDef {
             type Value = RoughnessDef;
 
             fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a GGX α (a number) or two, [α_u, α_v]")
+                f.write_str(
+                    "a GGX α (a number), two [α_u, α_v], or a roughness map \
+                     { type = \"image\", path = \"…\" }",
+                )
             }
 
             fn visit_i64<E: de::Error>(self, v: i64) -> Result<RoughnessDef, E> {
@@ -373,7 +460,13 @@ impl<'de> Deserialize<'de> for RoughnessDef {
                 }
                 Ok(RoughnessDef::Anisotropic(alpha))
             }
+
+            fn visit_enum<A: de::EnumAccess<'de>>(self, data: A) -> Result<RoughnessDef, A::Error> {
+                RoughnessTable::deserialize(de::value::EnumAccessDeserializer::new(data))
+                    .map(RoughnessDef::Map)
+            }
         }
-        deserializer.deserialize_any(Forms)
+        // A number or an array is visited as itself, a table by its `type`
+        deserializer.deserialize_enum(NUMBER_OR_TABLE, &[], Forms)
     }
 }

@@ -17,7 +17,7 @@ fn coated(base: CoatedBase, layers: &[(f32, f32)], alpha: f32) -> Coated {
                 thickness: ThicknessField::constant(d).unwrap(),
             })
             .collect(),
-        roughness: (alpha > 0.0).then(|| TrowbridgeReitz::new(alpha, alpha)),
+        roughness: (alpha > 0.0).then(|| TrowbridgeReitz::new(alpha, alpha).into()),
         multiple_scattering: false,
     }
 }
@@ -129,6 +129,7 @@ fn a_nearly_smooth_rough_film_splits_as_the_smooth_stack() {
             from_outside: outside,
             tir: (1.0 - theta.cos().powi(2)) > eta * eta,
             p_object: Vec3::ZERO,
+            uv: Vec2::ZERO,
         };
         let expected = smooth.split(&interface, &wl);
         for i in 0..4 {
@@ -160,7 +161,7 @@ fn rough_soap_film(d_nm: f32, alpha: f32) -> SoapFilm {
         k: Spectrum::constant(0.0).unwrap(),
         thickness: ThicknessField::constant(d_nm).unwrap(),
         lossless: true,
-        roughness: (alpha > 0.0).then(|| TrowbridgeReitz::new(alpha, alpha)),
+        roughness: (alpha > 0.0).then(|| TrowbridgeReitz::new(alpha, alpha).into()),
     }
 }
 
@@ -173,6 +174,7 @@ fn film_interface(theta: f32) -> Interface {
         from_outside: true,
         tir: false,
         p_object: Vec3::ZERO,
+        uv: Vec2::ZERO,
     }
 }
 
