@@ -491,3 +491,4 @@ fn nearly_smooth_rough_glass_splits_as_the_smooth_interface() {
 }
 
 mod films;
+mod maps;

@@ -10,8 +10,9 @@
 //! for them may need `encoding = "srgb"`. An OpenEXR's values are used as
 //! they are. A grey image's grey is read by default; of a colour image,
 //! `channel` must say which: `r`, `g`, `b`, `a`, or `y`, the luminance
-//! Y = 0.2126 R + 0.7152 G + 0.0722 B of the (decoded) values, the Y row
-//! of the sRGB primaries' matrix (IEC 61966-2-1).
+//! Y = 0.2127 R + 0.7152 G + 0.0722 B of the (decoded) values, the Y row
+//! of the matrix of the sRGB primaries and white (IEC 61966-2-1), derived
+//! in `spectrum::color`.
 
 use super::*;
 use crate::material::{Roughness, ScalarTexture, ThicknessField, UvTransform, Wrap};
@@ -360,4 +361,188 @@ fn read_exr(file: &Path) -> std::result::Result<Channels, String> {
         rgb,
         alpha,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A folder of its own under the system's temporary one.
+    fn folder(tag: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("newton-scalar-{tag}-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    fn table(
+        file: &str,
+        channel: Option<ChannelDef>,
+        encoding: Option<EncodingDef>,
+    ) -> RoughnessTable {
+        RoughnessTable::Image {
+            path: file.into(),
+            channel,
+            encoding,
+            black: None,
+            white: None,
+            uv_scale: None,
+            uv_offset: None,
+            uv_rotate_deg: None,
+            wrap: None,
+        }
+    }
+
+    /// α at the centre of the map `file` in `dir`, or the error's message.
+    fn alpha(dir: &Path, t: RoughnessTable) -> std::result::Result<f32, String> {
+        let ctx = Context { base_dir: dir };
+        match roughness_map(&t, &ctx, &KeyPath::root().key("roughness")) {
+            Ok(Roughness::Map(m)) => Ok(m.sample(Vec2::splat(0.5))),
+            Ok(Roughness::Constant(_)) => Err("not a map".into()),
+            Err(e) => Err(e.message),
+        }
+    }
+
+    fn grey8(dir: &Path, file: &str, v: u8) {
+        image::GrayImage::from_pixel(2, 2, image::Luma([v]))
+            .save(dir.join(file))
+            .unwrap();
+    }
+
+    #[test]
+    fn png_values_are_linear_unless_told_srgb() {
+        // 8 bit: 51/255 = 0.2 exactly as read; 16 bit: 13107/65535 = 0.2;
+        // with encoding = "srgb", IEC 61966-2-1 decodes 188/255 to 0.50289
+        // (colour-science's eotf_sRGB gives the same). f32: 1e-6
+        let dir = folder("png");
+        grey8(&dir, "a8.png", 51);
+        grey8(&dir, "srgb.png", 188);
+        image::ImageBuffer::<image::Luma<u16>, _>::from_pixel(2, 2, image::Luma([13107u16]))
+            .save(dir.join("a16.png"))
+            .unwrap();
+        let srgb = Some(EncodingDef::Srgb);
+        for (t, expected) in [
+            (table("a8.png", None, None), 0.2),
+            (table("a16.png", None, None), 0.2),
+            (
+                table("srgb.png", None, Some(EncodingDef::Linear)),
+                188.0 / 255.0,
+            ),
+            (table("srgb.png", None, srgb), 0.50289),
+        ] {
+            let a = alpha(&dir, t).unwrap();
+            assert!((a - expected).abs() < 1e-5, "{a} against {expected}");
+        }
+    }
+
+    #[test]
+    fn black_and_white_map_the_values_linearly() {
+        // α = black + (white − black)·v: 0.3 + (0.1 − 0.3)·0.2 = 0.26
+        let dir = folder("ends");
+        grey8(&dir, "a.png", 51);
+        let mut t = table("a.png", None, None);
+        let RoughnessTable::Image { black, white, .. } = &mut t;
+        (*black, *white) = (Some(0.3), Some(0.1));
+        assert!((alpha(&dir, t).unwrap() - 0.26).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_colour_image_needs_its_channel() {
+        // (0.2, 0.4, 0.6) of 255 and alpha 0.8: each channel as asked, and
+        // y its luminance 0.2126729·0.2 + 0.7151522·0.4 + 0.0721750·0.6 =
+        // 0.371911 (the Y row of the sRGB primaries' matrix, as
+        // colour-science's RGB_COLOURSPACE_sRGB.matrix_RGB_to_XYZ)
+        let dir = folder("rgb");
+        image::RgbaImage::from_pixel(2, 2, image::Rgba([51, 102, 153, 204]))
+            .save(dir.join("c.png"))
+            .unwrap();
+        image::RgbImage::from_pixel(2, 2, image::Rgb([51, 102, 153]))
+            .save(dir.join("opaque.png"))
+            .unwrap();
+        use ChannelDef::*;
+        for (c, expected) in [(R, 0.2), (G, 0.4), (B, 0.6), (A, 0.8), (Y, 0.371911)] {
+            let a = alpha(&dir, table("c.png", Some(c), None)).unwrap();
+            assert!((a - expected).abs() < 1e-4, "{c:?}: {a}");
+        }
+        let e = alpha(&dir, table("c.png", None, None)).unwrap_err();
+        assert!(
+            e.contains("is a colour image") && e.contains("valid: r, g, b, a"),
+            "{e}"
+        );
+        let e = alpha(&dir, table("opaque.png", Some(A), None)).unwrap_err();
+        assert!(
+            e.contains("has no alpha channel; valid: r, g, b or y"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn exr_channels_are_read_as_they_are() {
+        // A one-channel OpenEXR of any name is its grey; of an RGB one
+        // `channel` picks; `encoding` is refused, as an OpenEXR is linear
+        use ::exr::prelude::{Image, SpecificChannels, WritableImage};
+        let dir = folder("exr");
+        let one = SpecificChannels::build()
+            .with_channel("thickness")
+            .with_pixel_fn(|_| (0.25f32,));
+        Image::from_channels((2, 2), one)
+            .write()
+            .to_file(dir.join("one.exr"))
+            .unwrap();
+        ::exr::prelude::write_rgb_file(dir.join("rgb.exr"), 2, 2, |_, _| (0.1f32, 0.5f32, 0.7f32))
+            .unwrap();
+        assert_eq!(alpha(&dir, table("one.exr", None, None)), Ok(0.25));
+        assert_eq!(
+            alpha(&dir, table("rgb.exr", Some(ChannelDef::G), None)),
+            Ok(0.5)
+        );
+        let e = alpha(&dir, table("one.exr", None, Some(EncodingDef::Srgb))).unwrap_err();
+        assert!(e.contains("`encoding` applies to PNG files"), "{e}");
+        let e = alpha(&dir, table("rgb.exr", None, None)).unwrap_err();
+        assert!(e.contains("is a colour image"), "{e}");
+    }
+
+    #[test]
+    fn values_beyond_the_parameters_range_are_refused() {
+        // An OpenEXR's 1.5 is no GGX α; −2 is no thickness
+        let dir = folder("range");
+        ::exr::prelude::write_rgb_file(dir.join("big.exr"), 2, 2, |_, _| (1.5f32, -2.0f32, 0.0f32))
+            .unwrap();
+        let e = alpha(&dir, table("big.exr", Some(ChannelDef::R), None)).unwrap_err();
+        assert!(
+            e.contains("give α from 1.5 to 1.5; a GGX α lies in [0, 1]"),
+            "{e}"
+        );
+        let image = MapImage {
+            file: "big.exr",
+            channel: Some(ChannelDef::G),
+            encoding: None,
+            uv: (None, None, None),
+            wrap: None,
+        };
+        let ctx = Context { base_dir: &dir };
+        let path = KeyPath::root().key("thickness");
+        let e = thickness_map(&image, (0.0, 100.0), &ctx, &path).unwrap_err();
+        assert!(
+            e.message.contains("thicknesses from -200 to -200 nm"),
+            "{}",
+            e.message
+        );
+        let e = thickness_map(&image, (-1.0, 100.0), &ctx, &path).unwrap_err();
+        assert!(e.message.contains("≥ 0 nm, got -1"), "{}", e.message);
+    }
+
+    #[test]
+    fn a_missing_or_foreign_file_is_an_error_naming_it() {
+        let dir = folder("bad");
+        std::fs::write(dir.join("noise.png"), b"not a png").unwrap();
+        std::fs::write(dir.join("photo.jpg"), b"jpeg").unwrap();
+        for (file, why) in [
+            ("absent.png", "no such image file"),
+            ("noise.png", "not a readable PNG"),
+            ("photo.jpg", "valid: .png (8 or 16 bit) or .exr"),
+        ] {
+            let e = alpha(&dir, table(file, None, None)).unwrap_err();
+            assert!(e.contains(file) && e.contains(why), "{e}");
+        }
+    }
 }
