@@ -26,7 +26,9 @@
 //! |----------|--------|---------|------|
 //! | `type`   | string | —       | `"coated"` |
 //! | `base`   | table  | —       | a `dielectric` or `conductor` material table |
-//! | `layers` | array of tables | — | 1 to [`MAX_LAYERS`] layers, outermost first: `{ ior, k, thickness }` with `ior` an index (number or table), `k` an extinction spectrum (default 0) and `thickness` in nm (number or thickness table) |
+//! | `layers` | array of tables | — | 1 to [`MAX_LAYERS`] layers, outermost first: `{ ior, k, thickness }` with `ior` an index (number or table), `k` an extinction spectrum (default 0) and `thickness` in nm (number or thickness table, a map included) |
+//! | `roughness` | number, two or map | 0 | GGX α of the coated surface, dimensionless, [0, 1]; 0 is smooth; a map (`scalar_map.rs`) |
+//! | `multiple_scattering` | bool | false | compensate the energy lost between microfacets |
 //!
 //! ```toml
 //! [materials.coated_lens]

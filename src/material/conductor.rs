@@ -17,7 +17,7 @@
 //! | `metal` | string   | —       | a named metal (or give `eta` and `k`)        |
 //! | `eta`   | spectrum | —       | real part η(λ) of the index, > 0             |
 //! | `k`     | spectrum | —       | extinction coefficient k(λ), ≥ 0             |
-//! | `roughness` | number or two | 0 | GGX α, dimensionless, [0, 1]; 0 is smooth; `[α_u, α_v]` along the tangent and bitangent |
+//! | `roughness` | number, two or map | 0 | GGX α, dimensionless, [0, 1]; 0 is smooth; `[α_u, α_v]` along the tangent and bitangent; a map `{ type = "image", path, black, white, … }` (`scalar_map.rs`) |
 //! | `multiple_scattering` | bool | false | compensate the energy lost between microfacets |
 //!
 //! A rough metal (α ≥ 10⁻³) reflects by the microfacet BRDF of Walter,

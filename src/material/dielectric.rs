@@ -22,7 +22,7 @@
 //! | `ior`           | number or index table | 1.5 | n(λ): constant, Cauchy, Sellmeier, Abbe, tabulated, file or a named glass (`optics::dispersion`) |
 //! | `sigma_a_per_m` | spectrum | 0         | absorption coefficient σ_a, 1/m, ≥ 0 |
 //! | `fresnel`       | string   | `"exact"` | `"exact"` or `"schlick"`           |
-//! | `roughness`     | number or two | 0    | GGX α, dimensionless, [0, 1]; 0 is smooth; `[α_u, α_v]` along the tangent and bitangent |
+//! | `roughness`     | number, two or map | 0 | GGX α, dimensionless, [0, 1]; 0 is smooth; `[α_u, α_v]` along the tangent and bitangent; a map (`scalar_map.rs`) |
 //! | `multiple_scattering` | bool | false | compensate the energy lost between microfacets |
 //!
 //! A rough interface (α ≥ 10⁻³) reflects and refracts by the microfacet

@@ -24,8 +24,8 @@
 //! | `type`      | string      | —               | `"soap_film"`                       |
 //! | `ior`       | number or index table | `{ type = "named", name = "water" }` | n(λ) of the film (soap solution is water to within 0.01) |
 //! | `k`         | spectrum    | 0               | extinction coefficient k(λ) ≥ 0 (σ_a = 4πk/λ) |
-//! | `thickness` | number or thickness table | — | d(p), nm (`material::thickness`)    |
-//! | `roughness` | number or two | 0         | GGX α, dimensionless, [0, 1]; 0 is smooth |
+//! | `thickness` | number or thickness table | — | d(p), nm (`material::thickness`), or a map of the hit's (u, v) |
+//! | `roughness` | number, two or map | 0    | GGX α, dimensionless, [0, 1]; 0 is smooth; a map (`scalar_map.rs`) |
 //!
 //! A rough film (α ≥ 10⁻³) is a crumpled sheet: both faces follow the same
 //! microfacets, each a parallel-sided film. It reflects by the microfacet

@@ -1,5 +1,6 @@
 //! Thickness fields: the thickness d(p), in nm, of a thin film at a hit point
-//! p given in the object's own frame (metres, y up), for the thin-film
+//! p given in the object's own frame (metres, y up) or, for a map, at its
+//! surface coordinates (u, v), for the thin-film
 //! materials (`soap_film`, `coated`). A field is evaluated once per hit, so it
 //! is an enum and a few arithmetic operations, with no allocation.
 //!
@@ -9,9 +10,12 @@
 //!
 //! 1. base: `constant`; `linear`, a wedge from `from_nm` at one point to
 //!    `to_nm` at another, constant beyond its ends (the thin-film wedge that
-//!    shows Newton's colour sequence); or `drainage`, a vertical film thinnest
+//!    shows Newton's colour sequence); `drainage`, a vertical film thinnest
 //!    at the top, d = top + (bottom − top)·sᵉ with s ∈ [0, 1] the normalised
-//!    depth below `y_top_m`.
+//!    depth below `y_top_m`; or `image`, a thickness map of the hit's surface
+//!    coordinates (u, v), d = black + (white − black)·v of a picture's
+//!    channel v (`material::scalar_map`): a drainage simulated elsewhere, or
+//!    a part masked and anodised at several voltages.
 //! 2. swirl: d ← d + amplitude·fbm(q + warp·fbm3(q)), q = p / scale, fBm of
 //!    Perlin's improved noise (Perlin 2002; `material::noise`) with domain
 //!    warping (Perlin & Hoffert 1989, "Hypertexture"; Quilez 2002, "Domain
@@ -44,7 +48,7 @@
 //!
 //! | key                        | type      | default | unit                              |
 //! |----------------------------|-----------|---------|-----------------------------------|
-//! | `type`                     | string    | —       | `"constant"`, `"linear"`, `"drainage"` |
+//! | `type`                     | string    | —       | `"constant"`, `"linear"`, `"drainage"`, `"image"` |
 //! | `thickness_nm` (constant)  | number    | —       | nm, finite, ≥ 0                   |
 //! | `from_nm`, `to_nm` (linear)| number    | —       | nm at the two ends, finite, ≥ 0   |
 //! | `origin`, `direction`, `length_m` (linear) | vec3, vec3, number | — | m; direction non-zero, length > 0 |
@@ -52,6 +56,8 @@
 //! | `top_nm`, `bottom_nm` (drainage) | number | —     | nm, finite, ≥ 0                   |
 //! | `exponent` (drainage)      | number    | 0.5     | > 0                               |
 //! | `y_top_m`, `y_bottom_m` (drainage) | number | —   | m, object frame, top > bottom     |
+//! | `path`, `channel`, `encoding`, `uv_*`, `wrap` (image) | | — | a picture's channel over the surface's (u, v) (`scalar_map.rs`, scene-format.md §6.2) |
+//! | `black_nm`, `white_nm` (image) | number | —     | nm where the channel is 0 and 1, finite, ≥ 0 |
 //! | `swirl.amplitude_nm`       | number    | —       | nm, ≥ 0                           |
 //! | `swirl.scale_m`            | number    | —       | m, feature size, > 0              |
 //! | `swirl.seed`               | integer   | 0       | any u64                           |
