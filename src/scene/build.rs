@@ -30,6 +30,7 @@ mod envmap;
 mod lights;
 mod material;
 mod numbers;
+mod scalar_map;
 mod shapes;
 mod spectra;
 mod texture;
