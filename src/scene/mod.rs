@@ -13,6 +13,7 @@ mod emitters;
 mod error;
 pub mod format;
 mod light;
+pub mod sky_model;
 mod stars;
 
 pub use background::{Background, Sun};
