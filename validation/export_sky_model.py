@@ -157,7 +157,8 @@ def static(doc, name, ty, nested, depth):
 
 def licence(text):
     m = re.search(r"/\*\s*(This source is published.*?DAMAGE\.)\s*\*/", text, re.S)
-    return "\n".join(("//! " + line).rstrip() for line in m.group(1).splitlines())
+    lines = ["```text", *m.group(1).splitlines(), "```"]
+    return "\n".join(("//! " + line).rstrip() for line in lines)
 
 
 def render(text):

@@ -9,6 +9,7 @@
 //! arrays map onto these; `validation/data/hosek_wilkie/README.md` names the
 //! source. The data are redistributed under the authors' licence:
 //!
+//! ```text
 //! This source is published under the following 3-clause BSD license.
 //!
 //! Copyright (c) 2012 - 2013, Lukas Hosek and Alexander Wilkie
@@ -36,6 +37,7 @@
 //! ON ANY THEORY OF LIABILITY, WHETHER IN CONTRACT, STRICT LIABILITY, OR TORT
 //! (INCLUDING NEGLIGENCE OR OTHERWISE) ARISING IN ANY WAY OUT OF THE USE OF THIS
 //! SOFTWARE, EVEN IF ADVISED OF THE POSSIBILITY OF SUCH DAMAGE.
+//! ```
 
 /// The model's wavelength bands, nm.
 #[rustfmt::skip]

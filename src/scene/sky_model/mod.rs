@@ -39,9 +39,9 @@
 //! - **Wavelengths:** linear between the bands' radiances (and, for the sun,
 //!   between the bands' radiances and their limb-darkening coefficients);
 //!   **zero outside 320–720 nm**, where the model has no data, as Mitsuba 3's
-//!   `sunsky` and pbrt-v4's `imgtool makesky` (a piecewise-linear spectrum on
-//!   the bands) do. Of newton's 360–830 nm domain that leaves out 720–830 nm,
-//!   0.03 % of ∫ȳ dλ.
+//!   `sunsky` does (the authors' reference code instead fades the 720 nm
+//!   band linearly to zero at 760 nm). Of newton's 360–830 nm domain that
+//!   leaves out 720–830 nm, 0.013 % of ∫ȳ dλ (0.04 % of ∫x̄ dλ).
 //! - **Below the horizon** (dir.y < 0) the model gives nothing: radiance 0,
 //!   for the sky and for any part of the sun's disc.
 //! - **The sun's disc** has by default the real Sun's mean angular radius
@@ -162,7 +162,7 @@ impl SkyModel {
         if deg.is_nan() || deg <= 0.0 || deg >= 90.0 {
             return Err(format!("sun radius {deg}° is outside (0°, 90°)"));
         }
-        self.sun_scale = (1.0 - real_sun_radius_rad().cos()) / (1.0 - radius_rad.cos());
+        self.sun_scale = one_minus_cos(real_sun_radius_rad()) / one_minus_cos(radius_rad);
         self.sun_radius_rad = radius_rad;
         Ok(self)
     }
@@ -179,7 +179,7 @@ impl SkyModel {
 
     /// Solid angle of the solar disc, 2π (1 − cos ρ), sr.
     pub fn sun_solid_angle(&self) -> f64 {
-        2.0 * std::f64::consts::PI * (1.0 - self.sun_radius_rad.cos())
+        2.0 * std::f64::consts::PI * one_minus_cos(self.sun_radius_rad)
     }
 
     /// The turbidity and ground albedo the model was built for.
@@ -329,6 +329,12 @@ fn band_position(lambda_nm: f64) -> Option<(usize, f64)> {
     let s = (lambda_nm - first) / (data::BANDS_NM[1] - first);
     let b = (s.floor() as usize).min(BANDS - 2);
     Some((b, s - b as f64))
+}
+
+/// 1 − cos a as 2 sin²(a/2), which keeps its digits for a disc of a
+/// quarter of a degree (1 − cos ρ ≈ 10⁻⁵).
+fn one_minus_cos(a: f64) -> f64 {
+    2.0 * (0.5 * a).sin().powi(2)
 }
 
 fn lerp(a: f64, b: f64, t: f64) -> f64 {
