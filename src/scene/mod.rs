@@ -14,6 +14,7 @@ mod envmap;
 mod error;
 pub mod format;
 mod light;
+pub mod sky_model;
 mod stars;
 
 pub use background::{Background, Sun};
