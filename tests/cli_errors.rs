@@ -1808,3 +1808,36 @@ fn an_image_texture_as_an_emission() {
         &["an image texture is taken only as a diffuse colour"],
     );
 }
+
+#[test]
+fn a_spectral_texture_with_a_negative_reflectance() {
+    // A spectral OpenEXR's reflectance channels T.<λ> must hold
+    // reflectances: the message names the file, the channel, the pixel
+    // and what is valid
+    use exr::prelude::{AnyChannel, AnyChannels, FlatSamples, Image, WritableImage};
+    let dir = TestDir::new("spectral-texture-negative");
+    let channels = [("T.500nm", 0.5f32), ("T.600nm", -0.25)]
+        .into_iter()
+        .map(|(name, v)| AnyChannel::new(name, FlatSamples::F32(vec![v; 4])))
+        .collect();
+    Image::from_channels((2, 2), AnyChannels::sort(channels))
+        .write()
+        .to_file(dir.0.join("scan.exr"))
+        .unwrap();
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[materials.scan]\ntype = \"diffuse\"\n\
+             reflectance = { type = \"image\", path = \"scan.exr\" }",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:22:40",
+        "materials.scan.reflectance.path",
+        &[
+            "scan.exr: channel \"T.600nm\" holds -0.25 at pixel (0, 0)",
+            "valid: a reflectance, finite and from 0 to 1",
+        ],
+    );
+}

@@ -17,7 +17,8 @@ use exr::prelude::{
     WritableImage,
 };
 use newton::film::spectral_exr::{
-    read_spectral_exr, Illuminant, SpectralExrError, SpectralImage, SpectralKind,
+    read_reflectance_exr, read_spectral_exr, Illuminant, SpectralExrError, SpectralImage,
+    SpectralKind,
 };
 use newton::spectrum::Observer;
 
@@ -695,4 +696,46 @@ fn writes_the_png_atomically_through_the_film_writer() {
         .write_png(&out, Some(Illuminant::D65), Observer::Cie1931, 0.0)
         .unwrap_err();
     assert!(matches!(err, SpectralExrError::IlluminantOnEmissive { .. }));
+}
+
+#[test]
+fn reflectances_are_read_beside_radiance_and_capped_from_the_header() {
+    // A texture asks for the T channels: it gets them even beside S0 (which
+    // read_spectral_exr prefers), is refused a file that has only S0, and
+    // a file of more samples than it allows before any pixel is decoded
+    let dir = TempDir::new("reflectance");
+    let both = dir.0.join("both.exr");
+    let channels = vec![
+        ("S0.500nm", f32s(&[7.0; 6])),
+        ("S0.600nm", f32s(&[8.0; 6])),
+        ("T.500nm", f32s(&[0.25; 6])),
+        ("T.600nm", f32s(&[0.75; 6])),
+    ];
+    write_exr(&both, (3, 2), channels, &layout());
+    assert_eq!(
+        read_spectral_exr(&both).unwrap().kind(),
+        SpectralKind::Emissive
+    );
+    let t = read_reflectance_exr(&both, 12).unwrap();
+    assert_eq!(t.kind(), SpectralKind::Reflective);
+    assert_eq!(t.wavelengths_nm(), &[500.0, 600.0]);
+    assert_eq!(t.band(1).unwrap(), &[0.75; 6]);
+    assert_eq!(t.unread_groups(), &[("S0".to_string(), 2)]);
+    let e = message(read_reflectance_exr(&both, 11));
+    assert!(
+        e.contains("3x2 pixels in 2 spectral channels are 12 samples, more than the limit of 11"),
+        "{e}"
+    );
+    let radiance = dir.0.join("radiance.exr");
+    write_exr(
+        &radiance,
+        (3, 2),
+        vec![("S0.500nm", f32s(&[7.0; 6]))],
+        &layout(),
+    );
+    let e = message(read_reflectance_exr(&radiance, 100));
+    assert!(
+        e.contains("no reflectance channels") && e.contains("emissive S0 channels"),
+        "{e}"
+    );
 }

@@ -137,7 +137,36 @@ struct Choice<'a> {
 /// what is refused). Never panics on a bad file: every problem is an error
 /// naming `path`.
 pub fn read_spectral_exr(path: impl AsRef<Path>) -> Result<SpectralImage, SpectralExrError> {
-    let path = path.as_ref();
+    read_spectra(path.as_ref(), None, u64::MAX)
+}
+
+/// Reads the reflectance channels `T.<λ>` of a spectral OpenEXR file, beside
+/// `S0` channels or not, as [`read_spectral_exr`] reads its spectra: what a
+/// spectral image texture is made of. Refused besides: a file without `T`
+/// channels ([`SpectralExrError::NoReflectance`]), and, from the header
+/// before any pixel is decoded, one whose reflectances hold more than
+/// `max_samples` samples (pixels × channels, [`SpectralExrError::TooManySamples`]).
+pub fn read_reflectance_exr(
+    path: impl AsRef<Path>,
+    max_samples: u64,
+) -> Result<SpectralImage, SpectralExrError> {
+    read_spectra(path.as_ref(), Some(SpectralKind::Reflective), max_samples)
+}
+
+/// True if `name` is a channel of the layout's spectral groups (`S0`–`S3`,
+/// `T`, bi-spectral `T`), readable or not: how a spectral file is told from
+/// an RGB one by its header.
+pub fn is_spectral_channel(name: &str) -> bool {
+    !matches!(classify_channel(name), Ok(None))
+}
+
+/// [`read_spectral_exr`] with the spectra asked for (`None`: `S0`, else
+/// `T`) and a cap on their samples.
+fn read_spectra(
+    path: &Path,
+    want: Option<SpectralKind>,
+    max_samples: u64,
+) -> Result<SpectralImage, SpectralExrError> {
     header::check_magic(path)?;
     let meta = MetaData::read_from_file(path, false).map_err(|e| exr_error(path, e))?;
 
@@ -147,8 +176,18 @@ pub fn read_spectral_exr(path: impl AsRef<Path>) -> Result<SpectralImage, Spectr
         kind,
         primary,
         unread_groups,
-    } = choose_spectra(path, &found, &other_channels)?;
+    } = choose_spectra(path, &found, &other_channels, want)?;
     let (width, height) = check_size(path, &meta.headers, &found, &primary)?;
+    let samples = u64::from(width) * u64::from(height) * primary.len() as u64;
+    if samples > max_samples {
+        return Err(SpectralExrError::TooManySamples {
+            path: path.to_path_buf(),
+            width,
+            height,
+            channels: primary.len(),
+            limit: max_samples,
+        });
+    }
     let spectral_part = &meta.headers[primary[0].layer];
     let layout_version = text_attribute(path, spectral_part, "spectralLayoutVersion")?;
     check_version(path, layout_version.as_deref())?;
@@ -229,13 +268,15 @@ fn classify_channels(
     Ok((found, other))
 }
 
-/// The spectra are `S0` if there is any, else `T`; no two of their channels
-/// may share a wavelength, and `S1`–`S3` (and `T` beside `S0`) must be at
-/// the same wavelengths (as the layout's reference reader requires).
+/// The spectra are `S0` if there is any, else `T` (with `want` =
+/// `Some(Reflective)`: `T`, which must be there); no two of their channels
+/// may share a wavelength, and the other groups of `S0`–`S3` and `T` must be
+/// at the same wavelengths (as the layout's reference reader requires).
 fn choose_spectra<'a>(
     path: &Path,
     found: &'a [Found],
     other_channels: &[String],
+    want: Option<SpectralKind>,
 ) -> Result<Choice<'a>, SpectralExrError> {
     let group = |g: Group| -> Vec<&'a Found> {
         let mut v: Vec<&Found> = found.iter().filter(|f| f.group == g).collect();
@@ -243,18 +284,24 @@ fn choose_spectra<'a>(
         v
     };
     let (s0, t) = (group(Group::Stokes(0)), group(Group::Reflective));
-    let (kind, primary) = match (s0.is_empty(), t.is_empty()) {
-        (false, _) => (SpectralKind::Emissive, s0),
-        (true, false) => (SpectralKind::Reflective, t),
-        (true, true) => return Err(header::no_spectra(path, found, other_channels)),
+    let (kind, primary) = match (want, s0.is_empty(), t.is_empty()) {
+        (Some(SpectralKind::Reflective), _, false) => (SpectralKind::Reflective, t),
+        (Some(SpectralKind::Reflective), _, true) => {
+            return Err(header::no_reflectance(path, found, other_channels))
+        }
+        (_, false, _) => (SpectralKind::Emissive, s0),
+        (_, true, false) => (SpectralKind::Reflective, t),
+        (_, true, true) => return Err(header::no_spectra(path, found, other_channels)),
     };
     header::check_duplicates(path, &primary)?;
 
     let mut unread_groups = Vec::new();
-    let beside_s0 = (kind == SpectralKind::Emissive).then_some(Group::Reflective);
+    let others = [Group::Stokes(0), Group::Reflective]
+        .into_iter()
+        .filter(|&g| g != primary[0].group);
     for g in [Group::Stokes(1), Group::Stokes(2), Group::Stokes(3)]
         .into_iter()
-        .chain(beside_s0)
+        .chain(others)
     {
         let members = group(g);
         if members.is_empty() {

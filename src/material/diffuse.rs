@@ -10,7 +10,7 @@
 //! | `reflectance` | spectrum | 0.5     | dimensionless, [0, 1]  |
 //! | `checker`     | table    | none    | a checkerboard (`checker.rs`) |
 //!
-//! `reflectance` may be an image texture (`texture.rs`).
+//! `reflectance` may be an image texture, RGB or spectral (`texture/`).
 //!
 //! ```toml
 //! [materials.wall]

@@ -50,7 +50,7 @@ pub use mirror::Mirror;
 pub use noise::{PerlinNoise, MAX_OCTAVES, NOISE_BOUND, NOISE_LIPSCHITZ};
 pub use phong::Phong;
 pub use soap_film::SoapFilm;
-pub use texture::{ImageTexture, UvTransform, Wrap};
+pub use texture::{ImageTexture, TextureError, UvTransform, Wrap};
 pub use thickness::{
     BaseField, BlackFilm, Swirl, ThicknessError, ThicknessField, BLACK_FILM_THICKNESS_NM,
     BLACK_FILM_THRESHOLD_NM, DRAINAGE_EXPONENT, SWIRL_OCTAVES, SWIRL_WARP,

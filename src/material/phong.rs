@@ -45,7 +45,7 @@
 //! | `ior`          | number   | none    | index behind the surface, ≥ 1     |
 //! | `checker`      | table    | none    | a checkerboard of ρ_d (`checker.rs`) |
 //!
-//! `diffuse` may be an image texture (`texture.rs`).
+//! `diffuse` may be an image texture, RGB or spectral (`texture/`).
 //!
 //! ```toml
 //! [materials.plastic]

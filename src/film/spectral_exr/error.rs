@@ -58,6 +58,34 @@ pub enum SpectralExrError {
         /// What the file has instead, e.g. `"; its channels: B, G, R"`.
         found: String,
     },
+    /// No `T` channel where reflectances were asked for.
+    #[error(
+        "{} has no reflectance channels (named like T.550,000000nm in the layout of \
+         Fichet et al. 2021){found}", path.display()
+    )]
+    NoReflectance {
+        /// The file.
+        path: PathBuf,
+        /// What the file has instead, e.g. `"; it has emissive S0 channels …"`.
+        found: String,
+    },
+    /// More spectral samples than the caller allows (pixels × channels).
+    #[error(
+        "{}: {width}x{height} pixels in {channels} spectral channels are {} samples, more \
+         than the limit of {limit}", path.display(), *width as u64 * *height as u64 * *channels as u64
+    )]
+    TooManySamples {
+        /// The file.
+        path: PathBuf,
+        /// Width, pixels.
+        width: u32,
+        /// Height, pixels.
+        height: u32,
+        /// The spectra's channels.
+        channels: usize,
+        /// The most samples allowed.
+        limit: u64,
+    },
     /// A channel in a spectral group whose wavelength cannot be read.
     #[error("{}: channel \"{channel}\" is in the {group} group, but {reason}", path.display())]
     BadChannelName {

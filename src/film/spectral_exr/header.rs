@@ -79,6 +79,31 @@ pub(super) fn no_spectra(path: &Path, found: &[Found], other: &[String]) -> Spec
     }
 }
 
+/// The error for a file without `T` channels where reflectances are asked
+/// for, saying what it has instead.
+pub(super) fn no_reflectance(path: &Path, found: &[Found], other: &[String]) -> SpectralExrError {
+    let found = if let Some(f) = found.iter().find(|f| f.group == Group::Stokes(0)) {
+        format!(
+            "; it has emissive S0 channels (spectral radiance, e.g. \"{}\"), which are not \
+             reflectances",
+            f.name
+        )
+    } else if found.is_empty() && !other.is_empty() {
+        let mut names = other.to_vec();
+        names.sort();
+        format!("; its channels: {}", names.join(", "))
+    } else {
+        match no_spectra(path, found, other) {
+            SpectralExrError::NoSpectralChannels { found, .. } => found,
+            _ => String::new(),
+        }
+    };
+    SpectralExrError::NoReflectance {
+        path: path.to_path_buf(),
+        found,
+    }
+}
+
 /// Refuses, from the header alone, a file whose samples would not fit.
 pub(super) fn check_memory(
     path: &Path,

@@ -136,8 +136,9 @@ pub enum SpectrumTable {
     /// `{ type = "image", path = "wood.png" }`: an image texture, for a
     /// diffuse colour only (`material::texture`).
     Image {
-        /// A PNG (8 or 16 bit, sRGB) or OpenEXR (linear) file, relative to
-        /// the scene file.
+        /// A PNG (8 or 16 bit, sRGB), an OpenEXR (linear RGB) or a
+        /// spectral OpenEXR (reflectance channels `T.<λ>`, Fichet et al.
+        /// 2021) file, relative to the scene file.
         path: String,
         /// Multipliers of (u, v).
         uv_scale: Option<[f64; 2]>,
