@@ -5,9 +5,9 @@
 
 mod common;
 
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 use newton::geometry::Frame;
-use newton::material::{Material, Shading};
+use newton::material::{Material, Shading, TexCoord};
 use newton::scene::Scene;
 use newton::spectrum::{SampledSpectrum, SampledWavelengths};
 
@@ -52,7 +52,7 @@ fn albedo_at_normal_incidence(scene: &Scene) -> f64 {
     let at = Shading {
         wo: Vec3::Z,
         frame: Frame::from_normal(Vec3::Z),
-        uv: Vec2::ZERO,
+        tex: TexCoord::default(),
         n_incident: SampledSpectrum::ONE,
         eta: SampledSpectrum::ONE,
         from_outside: true,

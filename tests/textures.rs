@@ -69,3 +69,115 @@ fn a_chart_under_d65_renders_as_its_picture() {
         }
     }
 }
+
+/// A card 2 m × 2 m at 8 m, its middle 1.8 m across `pixels` × `pixels`
+/// of a 1-spp render with a box filter of one pixel (each sample inside its
+/// pixel), its diffuse colour `colour` lit by an ambient D65 alone.
+fn card(colour: &str, pixels: u32) -> String {
+    let fov = 2.0 * (0.9f64 / 8.0).atan().to_degrees();
+    format!(
+        r#"
+[render]
+width = {pixels}
+height = {pixels}
+spp = 1
+filter = {{ type = "box", radius_px = 0.5 }}
+
+[camera]
+type = "perspective"
+position = [0.0, 0.0, 8.0]
+look_at = [0.0, 0.0, 0.0]
+fov_deg = {fov}
+
+[background]
+spectrum = 0.0
+
+[materials.card]
+type = "phong"
+ka = 1.0
+kd = 0.0
+{colour}
+
+[[lights]]
+type = "ambient"
+spectrum = {{ type = "named", name = "D65" }}
+
+[[objects]]
+shape = {{ type = "mesh", positions = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]], indices = [0, 1, 2, 0, 2, 3], uvs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] }}
+material = "card"
+"#
+    )
+}
+
+/// Writes a 256 × 256 OpenEXR checkerboard of single texels, linear 0.1
+/// and 0.7 (mean 0.4), into a folder of its own.
+fn checkerboard_exr(tag: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("newton-mip-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    exr::prelude::write_rgb_file(dir.join("checks.exr"), 256, 256, |x, y| {
+        let v = if (x + y) % 2 == 0 { 0.1f32 } else { 0.7 };
+        (v, v, v)
+    })
+    .unwrap();
+    dir
+}
+
+/// The reflectance each pixel's one sample saw: its G over the G of the
+/// same sample on a white card (the same ray and wavelengths: each pixel's
+/// random numbers depend only on its index), so the wavelength noise of a
+/// single sample cancels.
+fn seen(colour: &str, pixels: u32, dir: &Path) -> Vec<f64> {
+    let render = |colour: &str| {
+        let scene = parse_scene(&card(colour, pixels), "card.toml", dir).unwrap();
+        common::render_rgb(&scene)
+    };
+    let white = render("diffuse = 1.0");
+    render(colour)
+        .iter()
+        .zip(&white)
+        .map(|(c, w)| c.y / w.y)
+        .collect()
+}
+
+#[test]
+fn a_minified_checkerboard_renders_as_its_mean_where_a_point_sampled_one_aliases() {
+    // 256 single-texel checks on 2 m, 1.8 m of them across 28 pixels, at 1
+    // sample per pixel: the footprint is 2 × 8.2 texels wide (pbrt-v4's
+    // width), so the MIP pyramid reads level 4.04,
+    // where every texel is the mean 0.4: each pixel sees 0.4 (f32 sums and
+    // the sigmoid of a constant: 1e-5). The same checks drawn by the
+    // procedural `checker`, which takes one point per ray, alias: pixels
+    // see 0.1 or 0.7, whatever check their sample hit
+    let dir = checkerboard_exr("minified");
+    let textured = seen(
+        r#"diffuse = { type = "image", path = "checks.exr" }"#,
+        28,
+        &dir,
+    );
+    let far = textured.iter().map(|r| (r - 0.4).abs()).fold(0.0, f64::max);
+    assert!(far < 1e-5, "MIP-mapped: {far} from 0.4 at worst");
+    let checker = "diffuse = 0.1\nchecker = { size = 0.00390625, reflectance = 0.7 }";
+    let point_sampled = seen(checker, 28, &dir);
+    let near = point_sampled
+        .iter()
+        .map(|r| (r - 0.4).abs())
+        .fold(1.0, f64::min);
+    assert!(near > 0.29, "point-sampled: a pixel {near} from 0.4");
+}
+
+#[test]
+fn a_magnified_checkerboard_keeps_its_texels() {
+    // Up close, 28.8 texels across 256 pixels (8.9 pixels a texel): the
+    // footprint is under a texel, level 0, the picture's own texels
+    // blended bilinearly between their centres, so the checks stay sharp:
+    // pixels near texel centres see 0.1 and 0.7 (within the ±1/18 of a
+    // texel their sample strays: 0.04), and all of them lie between
+    let dir = checkerboard_exr("magnified");
+    let colour = r#"diffuse = { type = "image", path = "checks.exr", uv_scale = [0.125, 0.125] }"#;
+    let r = seen(colour, 256, &dir);
+    let (low, high) = r
+        .iter()
+        .fold((1.0f64, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
+    assert!(low > 0.1 - 1e-5 && high < 0.7 + 1e-5, "{low} … {high}");
+    assert!(low < 0.15 && high > 0.65, "blurred: {low} … {high}");
+}

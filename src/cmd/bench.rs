@@ -104,18 +104,18 @@ fn textured_floor(args: &BenchArgs) -> Result<(), Failure> {
     let mut scene = parse(name, source)?;
     let size = 1024;
     let table = RgbToSpectrumTable::srgb();
-    let texels = (0..size * size)
+    let rgb: Vec<[f32; 3]> = (0..size * size)
         .map(|i| {
             let h = mix64(i as u64);
             let channel = |k: u32| ((h >> (16 * k)) & 0xffff) as f32 / 65535.0;
-            table.lookup([channel(0), channel(1), channel(2)])
+            [channel(0), channel(1), channel(2)]
         })
         .collect();
     let transform = UvTransform {
         scale: glam::Vec2::splat(1.0 / 3.0),
         ..UvTransform::IDENTITY
     };
-    let texture = ImageTexture::new(size, size, texels, Wrap::Repeat, transform)
+    let texture = ImageTexture::rgb((size, size), &rgb, table, Wrap::Repeat, transform)
         .ok_or_else(|| Failure::runtime("the bench texture has no texels"))?;
     let texture = Arc::new(texture);
     for m in &mut scene.materials {

@@ -161,6 +161,39 @@ impl Camera {
         }
     }
 
+    /// ∂p/∂x and ∂p/∂y (m per pixel, x right and y down) at a surface
+    /// point `p` of unit normal `n` seen by this camera in an image
+    /// `height` pixels tall (the width follows by the square pixels): where the rays through the neighbouring pixels meet
+    /// the tangent plane at `p`, to first order (Igehy 1999, "Tracing Ray
+    /// Differentials"). For a camera ray it is the ray's own differential;
+    /// newton uses it at every hit, as pbrt-v4's
+    /// `Camera::Approximate_dp_dxy` does for rays without differentials
+    /// (§10.1.1), which takes reflection and refraction for straight sight.
+    /// With d = p − o the sight line and o_x the offset between
+    /// neighbouring pixels' rays where they reach p's depth,
+    /// ∂p/∂x = o_x − d (n·o_x)/(n·d). Zero behind a pinhole; at grazing
+    /// sight (|n·d| < 10⁻⁶ |d|) as at 10⁻⁶.
+    pub fn dp_dxy(&self, p: Vec3, n: Vec3, height: u32) -> (Vec3, Vec3) {
+        let h = height.max(1) as f32;
+        let (b, d, pitch) = match self {
+            Camera::Perspective(cam) => {
+                let b = &cam.basis;
+                let d = p - b.position;
+                // One pixel is 2 tan(fov/2)/H of the depth along the view
+                (b, d, 2.0 * cam.tan_half_fov / h * d.dot(b.forward))
+            }
+            Camera::Orthographic(cam) => (&cam.basis, cam.basis.forward, cam.height_m / h),
+        };
+        if pitch.is_nan() || pitch <= 0.0 {
+            return (Vec3::ZERO, Vec3::ZERO);
+        }
+        let floor = 1e-6 * d.length();
+        let nd = n.dot(d);
+        let nd = if nd.abs() < floor { floor } else { nd };
+        let onto_plane = |o: Vec3| o - d * (n.dot(o) / nd);
+        (onto_plane(b.right * pitch), onto_plane(-b.up_cam * pitch))
+    }
+
     fn basis(&self) -> &Basis {
         match self {
             Camera::Perspective(cam) => &cam.basis,
@@ -262,6 +295,45 @@ mod tests {
         // Top-left corner: half the height up, half the width (aspect 1.5) left
         let corner = cam.generate_ray(0.0, 0.0, w, h);
         assert!((corner.origin - Vec3::new(-2.25, 3.5, 10.0)).length() < 1e-5);
+    }
+
+    /// Where the rays through `(x, y)` and its neighbours one pixel right
+    /// and down meet the plane through `p` of normal `n`.
+    fn neighbours_on_plane(cam: &Camera, (x, y): (f32, f32), p: Vec3, n: Vec3) -> [Vec3; 3] {
+        let meet = |fx: f32, fy: f32| {
+            let r = cam.generate_ray(fx, fy, 640, 400);
+            r.origin + r.dir * ((p - r.origin).dot(n) / r.dir.dot(n))
+        };
+        [meet(x, y), meet(x + 1.0, y), meet(x, y + 1.0)]
+    }
+
+    #[test]
+    fn the_footprint_is_where_the_neighbouring_pixels_rays_land() {
+        // On an oblique plane, ∂p/∂x and ∂p/∂y are the steps between the
+        // points where the rays through neighbouring pixels meet it, to
+        // first order: the rays change little over one pixel of 640, so
+        // the second-order term is under 1 % of a step
+        let n = Vec3::new(0.3, 1.0, 0.2).normalize();
+        let perspective =
+            Camera::perspective(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, Vec3::Y, 40.0).unwrap();
+        let orthographic =
+            Camera::orthographic(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, Vec3::Y, 3.0).unwrap();
+        for cam in [perspective, orthographic] {
+            for pixel in [(320.0, 200.0), (50.5, 350.5), (600.0, 150.0)] {
+                let [p, px, py] = neighbours_on_plane(&cam, pixel, Vec3::ZERO, n);
+                let (dpdx, dpdy) = cam.dp_dxy(p, n, 400);
+                for (step, d) in [(px - p, dpdx), (py - p, dpdy)] {
+                    assert!((step - d).length() < 0.01 * step.length(), "{step} {d}");
+                }
+            }
+        }
+        // Behind a pinhole there is no footprint
+        let behind = Vec3::new(0.0, 2.0, 9.0);
+        let cam = Camera::perspective(Vec3::new(0.0, 2.0, 6.0), Vec3::ZERO, Vec3::Y, 40.0);
+        assert_eq!(
+            cam.unwrap().dp_dxy(behind, n, 400),
+            (Vec3::ZERO, Vec3::ZERO)
+        );
     }
 
     #[test]

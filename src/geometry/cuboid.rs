@@ -127,8 +127,9 @@ impl Cuboid {
             (p_obj[a1] - self.min[a1]) / extent[a1],
             (p_obj[a2] - self.min[a2]) / extent[a2],
         );
-        let mut u_axis = Vec3::ZERO;
+        let (mut u_axis, mut v_axis) = (Vec3::ZERO, Vec3::ZERO);
         u_axis[a1] = 1.0;
+        v_axis[a2] = extent[a2];
         Some(Hit {
             t,
             p: self.xf.point(p_obj),
@@ -136,6 +137,7 @@ impl Cuboid {
             n_shading: n,
             uv,
             dpdu: self.xf.vector(u_axis).normalize_or(Vec3::X),
+            dpduv: [self.xf.vector(u_axis * extent[a1]), self.xf.vector(v_axis)],
             prim: 0,
         })
     }

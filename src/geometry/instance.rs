@@ -70,6 +70,7 @@ impl Instance {
             n_shading: self.to_world.normal(hit.n_shading),
             uv: hit.uv,
             dpdu: self.to_world.vector(hit.dpdu).normalize_or(hit.dpdu),
+            dpduv: hit.dpduv.map(|d| self.to_world.vector(d)),
             prim: 0,
         })
     }

@@ -292,6 +292,7 @@ impl Lens {
             n_shading: n,
             uv: Vec2::new(phi / TAU, (radius / a).min(1.0)),
             dpdu: self.to_world.vector(along_phi).normalize_or(Vec3::X),
+            dpduv: [Vec3::ZERO; 2],
             prim: 0,
         })
     }

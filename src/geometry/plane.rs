@@ -89,6 +89,7 @@ impl Plane {
             n_shading: n,
             uv: Vec2::new(rel.dot(self.frame.s), rel.dot(self.frame.t)),
             dpdu: self.frame.s,
+            dpduv: [self.frame.s, self.frame.t],
             prim: 0,
         })
     }

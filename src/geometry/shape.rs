@@ -53,6 +53,18 @@ pub struct Hit {
     /// | triangle   | ∂p/∂u of its texture coordinates (the edge v0 → v1 without them, or where they are degenerate) |
     /// | plane      | its tangent frame's first axis (`uv`'s u)            |
     pub dpdu: Vec3,
+    /// ∂p/∂u and ∂p/∂v in world space with their lengths (metres per unit
+    /// of `u` and of `v`), what texture filtering measures a pixel's
+    /// footprint in `uv` by (pbrt-v4 §10.1.1), per shape:
+    ///
+    /// | shape      | `dpduv`                                              |
+    /// |------------|------------------------------------------------------|
+    /// | sphere     | 2π ∂p/∂φ and π ∂p/∂θ (∂p/∂θ along +x at the poles); zero on a sphere built without `uv` |
+    /// | box        | the hit face's two `uv` axes times the box's extents |
+    /// | lens       | zero: a lens's texture lookups are not filtered     |
+    /// | triangle   | from its texture coordinates (pbrt-v4 §6.5.3), or the edges v0 → v1 and v0 → v2 without them; zero where they are degenerate |
+    /// | plane      | its tangent frame's two axes                         |
+    pub dpduv: [Vec3; 2],
     /// Index of the primitive in the list given to [`super::Accel::new`].
     /// Shape-level `intersect` methods leave it at 0; the accelerator sets it.
     pub prim: u32,
@@ -289,6 +301,56 @@ mod tests {
             let (du, dv) = (next.uv.x - hit.uv.x, next.uv.y - hit.uv.y);
             assert!(du > 0.0, "{prim:?}: du = {du}");
             assert!(dv.abs() < 0.02 * du, "{prim:?}: du = {du}, dv = {dv}");
+        }
+    }
+
+    /// ∂p/∂u and ∂p/∂v of `dpduv` are the derivatives with their lengths:
+    /// a second ray aimed at p + δ(a ∂p/∂u + b ∂p/∂v) finds (u, v) moved
+    /// by δ(a, b), to first order (δ = 10⁻³: within 3 % after the
+    /// curvature's second-order term and f32 rounding of a 10⁻³ change).
+    /// Every shape but the lens, whose lookups are not filtered.
+    #[test]
+    fn dpduv_are_the_derivatives_of_p_by_u_and_v() {
+        let xf = Transform::from_scale_rotate_translate(
+            Vec3::new(1.0, 1.5, 0.8),
+            Some((Vec3::new(1.0, 2.0, 0.5).normalize(), 30.0)),
+            Vec3::new(0.1, -0.2, 0.0),
+        )
+        .unwrap();
+        let uvs = [
+            Vec2::new(0.2, 0.1),
+            Vec2::new(0.9, 0.3),
+            Vec2::new(0.4, 0.8),
+        ];
+        let corners = [-Vec3::X - Vec3::Y, Vec3::X - Vec3::Y, Vec3::Y];
+        let prims: [Primitive; 5] = [
+            Sphere::new(Vec3::ZERO, 1.0, &xf).unwrap().into(),
+            Cuboid::new(Vec3::new(-1.0, -0.5, -2.0), Vec3::ONE, &xf)
+                .unwrap()
+                .into(),
+            Triangle::new(corners, None, &xf)
+                .unwrap()
+                .with_uvs(uvs)
+                .into(),
+            Triangle::new(corners, None, &xf).unwrap().into(),
+            Plane::new(Vec3::ZERO, Vec3::Z, &xf).unwrap().into(),
+        ];
+        let origin = Vec3::new(0.05, 0.1, 5.0);
+        let at = |prim: &Primitive, p: Vec3| {
+            let ray = Ray::new(origin, (p - origin).normalize());
+            prim.intersect(&ray, 0.0, f32::INFINITY).unwrap()
+        };
+        for prim in &prims {
+            let hit = at(prim, Vec3::new(0.13, 0.17, 0.0));
+            for (a, b) in [(1.0, 0.0), (0.0, 1.0), (0.6, -0.8)] {
+                let step = 1e-3 * (a * hit.dpduv[0] + b * hit.dpduv[1]);
+                let moved = at(prim, hit.p + step).uv - hit.uv;
+                let want = 1e-3 * Vec2::new(a, b);
+                assert!(
+                    (moved - want).length() < 0.03e-3,
+                    "{prim:?} along ({a}, {b}): {moved} against {want}"
+                );
+            }
         }
     }
 

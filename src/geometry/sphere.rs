@@ -133,6 +133,11 @@ impl Sphere {
         } else {
             Vec3::X
         };
+        let dpduv = if self.uv {
+            self.dpduv(p_obj, along_phi)
+        } else {
+            [Vec3::ZERO; 2]
+        };
         Some(Hit {
             t,
             p: self.unit_to_world.point(p_obj),
@@ -140,8 +145,25 @@ impl Sphere {
             n_shading: n,
             uv,
             dpdu: self.unit_to_world.vector(along_phi).normalize_or(Vec3::X),
+            dpduv,
             prim: 0,
         })
+    }
+
+    /// ∂p/∂u = 2π ∂p/∂φ and ∂p/∂v = π ∂p/∂θ in world space at the unit
+    /// sphere's point `p_obj`, with ∂p/∂φ = `along_phi` and ∂p/∂θ =
+    /// (y x/s, −s, y z/s), s = sin θ = √(x² + z²) (+x at the poles).
+    fn dpduv(&self, p_obj: Vec3, along_phi: Vec3) -> [Vec3; 2] {
+        let s = (p_obj.x * p_obj.x + p_obj.z * p_obj.z).sqrt();
+        let along_theta = if s > 1e-6 {
+            Vec3::new(p_obj.y * p_obj.x / s, -s, p_obj.y * p_obj.z / s)
+        } else {
+            Vec3::X
+        };
+        [
+            self.unit_to_world.vector(TAU * along_phi),
+            self.unit_to_world.vector(PI * along_theta),
+        ]
     }
 
     /// Whether the ray meets the sphere with `t` in `(t_min, t_max)`.

@@ -144,8 +144,29 @@ impl Triangle {
                 None => Vec2::new(b[1], b[2]),
             },
             dpdu: self.dpdu(),
+            dpduv: self.dpduv(),
             prim: 0,
         }
+    }
+
+    /// ∂p/∂u and ∂p/∂v with their lengths: from the texture coordinates
+    /// (pbrt-v4 §6.5.3: [Δu₁ Δv₁; Δu₂ Δv₂] (∂p/∂u, ∂p/∂v)ᵀ = (Δp₁, Δp₂)ᵀ),
+    /// the edges v0 → v1 and v0 → v2 without them (`uv` is then
+    /// (b1, b2)), zero where the coordinates are degenerate.
+    fn dpduv(&self) -> [Vec3; 2] {
+        let (dp1, dp2) = (self.p[1] - self.p[0], self.p[2] - self.p[0]);
+        let Some(t) = self.uvs else {
+            return [dp1, dp2];
+        };
+        let (d1, d2) = (t[1] - t[0], t[2] - t[0]);
+        let det = d1.x * d2.y - d1.y * d2.x;
+        if det.abs() < 1e-12 {
+            return [Vec3::ZERO; 2];
+        }
+        [
+            (d2.y * dp1 - d1.y * dp2) / det,
+            (d1.x * dp2 - d2.x * dp1) / det,
+        ]
     }
 
     /// The unit tangent ∂p/∂u: from the texture coordinates' derivatives

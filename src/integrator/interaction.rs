@@ -25,19 +25,20 @@
 use super::media::{crossing, medium_sigma_a, Crossing};
 use super::media::{Medium, MediumStack};
 use crate::geometry::{offset_origin, Frame, Hit, Ray, Transform};
-use crate::material::{BsdfFlags, Interface, Material, Shading, Split};
+use crate::material::{BsdfFlags, Interface, Material, Shading, Split, TexCoord};
 use crate::optics::{beer_transmittance, refract};
 use crate::scene::Scene;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 
 /// A ray's hit on an object, set up for scattering.
 #[derive(Clone, Copy, Debug)]
 pub struct SurfaceInteraction<'s> {
     /// The hit point, world space, m.
     pub p: Vec3,
-    /// The hit's surface coordinates (see [`Hit::uv`]).
-    pub uv: Vec2,
+    /// The hit's surface coordinates (see [`Hit::uv`]), with the camera
+    /// pixel's footprint on them where the material has a texture.
+    pub tex: TexCoord,
     /// The unit tangent ∂p/∂u (see [`Hit::dpdu`]).
     pub dpdu: Vec3,
     /// The length of the segment that reached the hit, m.
@@ -86,6 +87,18 @@ pub fn facing(hit: &Hit, wo: Vec3) -> (bool, Vec3, Vec3) {
     (entering, n_geom, n)
 }
 
+/// The surface coordinates at `hit` with the footprint of a camera pixel
+/// there: the camera's estimate for every ray (`Camera::dp_dxy`), narrowed
+/// by max(1/8, 1/√spp) since the pixel's samples already spread over it
+/// (pbrt-v4's `Approximate_dp_dxy`), in (u, v) by `TexCoord::from_footprint`.
+#[inline]
+fn footprint(scene: &Scene, hit: &Hit) -> TexCoord {
+    let s = &scene.settings;
+    let (dpdx, dpdy) = scene.camera.dp_dxy(hit.p, hit.n_geom, s.height);
+    let narrow = (1.0 / (s.spp.max(1) as f32).sqrt()).max(0.125);
+    TexCoord::from_footprint(hit.uv, hit.dpduv, dpdx * narrow, dpdy * narrow)
+}
+
 impl<'s> SurfaceInteraction<'s> {
     /// The step at a hit: `hit` of `ray`, which travelled in `media`, on
     /// object `object` of material `material` (what [`Scene::surfaces`]
@@ -115,7 +128,11 @@ impl<'s> SurfaceInteraction<'s> {
         };
         SurfaceInteraction {
             p: hit.p,
-            uv: hit.uv,
+            tex: if mat.uses_uv() {
+                footprint(scene, hit)
+            } else {
+                TexCoord::at(hit.uv)
+            },
             dpdu: hit.dpdu,
             t: hit.t,
             wo,
@@ -224,7 +241,7 @@ impl SurfaceInteraction<'_> {
         Shading {
             wo: self.wo,
             frame,
-            uv: self.uv,
+            tex: self.tex,
             n_incident: self.cross.n_incident,
             eta: self.cross.eta_it(),
             from_outside: self.entering,
@@ -309,6 +326,6 @@ impl SurfaceInteraction<'_> {
     /// The weight k_a ρ_d on the ambient radiance ([`Material::ambient`]).
     #[inline]
     pub fn ambient(&self, wl: &SampledWavelengths) -> SampledSpectrum {
-        self.mat.ambient(self.uv, wl)
+        self.mat.ambient(self.tex, wl)
     }
 }

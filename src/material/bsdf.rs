@@ -31,7 +31,7 @@
 //! so that the compiler lists what a new material must answer.
 
 use super::microfacet::TrowbridgeReitz;
-use super::Material;
+use super::{Material, TexCoord};
 use crate::geometry::sampling::{cone_direction, cosine_hemisphere};
 use crate::geometry::Frame;
 use crate::optics::reflect;
@@ -93,8 +93,9 @@ pub struct Shading {
     /// `wo`, `frame.s` and `frame.t` the tangent and bitangent that
     /// anisotropic roughness is measured along.
     pub frame: Frame,
-    /// The surface coordinates (see [`crate::geometry::Hit::uv`]).
-    pub uv: Vec2,
+    /// The surface coordinates (see [`crate::geometry::Hit::uv`]) and
+    /// their footprint, for textures.
+    pub tex: TexCoord,
     /// The real index of the medium on the side of `wo`, per wavelength (1
     /// outside every object): a metal under water reflects with its index
     /// relative to the water.
@@ -136,7 +137,7 @@ impl Shading {
         Shading {
             wo,
             frame: Frame::from_normal(Vec3::Z),
-            uv: Vec2::ZERO,
+            tex: TexCoord::default(),
             n_incident: SampledSpectrum::ONE,
             eta: SampledSpectrum::ONE,
             from_outside: true,
@@ -267,8 +268,8 @@ impl Material {
         // Only a rough interface's lobe reaches below the surface
         let above = wi.dot(n) > 0.0;
         match self {
-            Material::Diffuse(m) if above => (m.eval(at.uv, wl), zero),
-            Material::Phong(m) if above => m.eval(at.wo, wi, n, at.uv, wl),
+            Material::Diffuse(m) if above => (m.eval(at.tex, wl), zero),
+            Material::Phong(m) if above => m.eval(at.wo, wi, n, at.tex, wl),
             Material::Conductor(m) if above => (zero, m.f(at, wi, wl)),
             Material::Dielectric(m) => (zero, m.f(at, wi)),
             Material::Coated(m) => (zero, m.f(at, wi, wl)),
@@ -289,10 +290,10 @@ impl Material {
     /// delta component.
     pub fn lobe_weights(&self, at: &Shading, wl: &SampledWavelengths) -> (f32, f32) {
         match self {
-            Material::Diffuse(m) => (m.eval(at.uv, wl).average() * PI, 0.0),
+            Material::Diffuse(m) => (m.eval(at.tex, wl).average() * PI, 0.0),
             Material::Phong(m) => {
                 let d = if m.kd > 0.0 {
-                    m.kd * m.diffuse_at(at.uv, wl).average()
+                    m.kd * m.diffuse_at(at.tex, wl).average()
                 } else {
                     0.0
                 };

@@ -19,9 +19,8 @@
 //! ```
 
 use super::checker::Checker;
-use super::texture::{diffuse_colour, ImageTexture};
+use super::texture::{diffuse_colour, ImageTexture, TexCoord};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
-use glam::Vec2;
 use std::f32::consts::FRAC_1_PI;
 use std::sync::Arc;
 
@@ -47,10 +46,10 @@ impl Diffuse {
         }
     }
 
-    /// f_r = ρ(uv) / π, sr⁻¹.
+    /// f_r = ρ(tex) / π, sr⁻¹.
     #[inline]
-    pub fn eval(&self, uv: Vec2, wl: &SampledWavelengths) -> SampledSpectrum {
-        diffuse_colour(&self.reflectance, &self.checker, &self.texture, uv, wl) * FRAC_1_PI
+    pub fn eval(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
+        diffuse_colour(&self.reflectance, &self.checker, &self.texture, tex, wl) * FRAC_1_PI
     }
 }
 

@@ -47,7 +47,7 @@
 use super::bsdf::{BsdfFlags, BsdfSample, Shading};
 use super::microfacet::{RoughInterface, TrowbridgeReitz};
 use super::multiple_scattering::{conductor_factor, dielectric_factor};
-use super::{Coated, Conductor, Dielectric, Diffuse, Interface, Split};
+use super::{Coated, Conductor, Dielectric, Diffuse, Interface, Split, TexCoord};
 use crate::geometry::sampling::{cosine_hemisphere, power_heuristic};
 use crate::optics::refract;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
@@ -137,7 +137,7 @@ fn flip(v: Vec3) -> Vec3 {
 pub(super) struct Walk<'a> {
     layered: &'a Layered,
     wl: &'a SampledWavelengths,
-    uv: Vec2,
+    tex: TexCoord,
     p_object: Vec3,
     /// Index of the medium outside, per wavelength.
     n_outside: SampledSpectrum,
@@ -247,7 +247,7 @@ impl Layered {
         Walk {
             layered: self,
             wl,
-            uv: at.uv,
+            tex: at.tex,
             p_object: at.p_object,
             n_outside: at.n_incident,
             n_coat: d.ior(wl),
@@ -502,7 +502,7 @@ impl Walk<'_> {
             return SampledSpectrum::ZERO;
         }
         match &self.layered.base {
-            LayeredBase::Diffuse(m) => m.eval(self.uv, self.wl),
+            LayeredBase::Diffuse(m) => m.eval(self.tex, self.wl),
             LayeredBase::Conductor(c) => {
                 let Some(d) = &c.roughness else {
                     return SampledSpectrum::ZERO;
@@ -554,7 +554,7 @@ impl Walk<'_> {
                 let wi = cosine_hemisphere(u);
                 (wi.z > 0.0).then(|| Step {
                     wi,
-                    f: m.eval(self.uv, self.wl),
+                    f: m.eval(self.tex, self.wl),
                     pdf: wi.z * FRAC_1_PI,
                 })
             }

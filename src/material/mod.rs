@@ -50,14 +50,14 @@ pub use mirror::Mirror;
 pub use noise::{PerlinNoise, MAX_OCTAVES, NOISE_BOUND, NOISE_LIPSCHITZ};
 pub use phong::Phong;
 pub use soap_film::SoapFilm;
-pub use texture::{ImageTexture, TextureError, UvTransform, Wrap};
+pub use texture::{ImageTexture, TexCoord, TextureError, UvTransform, Wrap};
 pub use thickness::{
     BaseField, BlackFilm, Swirl, ThicknessError, ThicknessField, BLACK_FILM_THICKNESS_NM,
     BLACK_FILM_THRESHOLD_NM, DRAINAGE_EXPONENT, SWIRL_OCTAVES, SWIRL_WARP,
 };
 
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 
 /// Any material newton can render.
 #[derive(Clone, Debug, PartialEq)]
@@ -100,12 +100,12 @@ impl Split {
 }
 
 impl Material {
-    /// The weight on the scene's ambient radiance at `uv`, k_a·ρ_d; zero for
-    /// materials without an ambient term.
+    /// The weight on the scene's ambient radiance at `tex`, k_a·ρ_d; zero
+    /// for materials without an ambient term.
     #[inline]
-    pub fn ambient(&self, uv: Vec2, wl: &SampledWavelengths) -> SampledSpectrum {
+    pub fn ambient(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
         match self {
-            Material::Phong(m) => m.ambient(uv, wl),
+            Material::Phong(m) => m.ambient(tex, wl),
             Material::Diffuse(_)
             | Material::Mirror(_)
             | Material::Dielectric(_)

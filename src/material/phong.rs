@@ -58,11 +58,11 @@
 //! ```
 
 use super::checker::Checker;
-use super::texture::{diffuse_colour, ImageTexture};
+use super::texture::{diffuse_colour, ImageTexture, TexCoord};
 use super::Split;
 use crate::optics::reflect;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 use std::f32::consts::{FRAC_1_PI, PI};
 use std::sync::Arc;
 
@@ -98,11 +98,11 @@ pub struct Phong {
 }
 
 impl Phong {
-    /// The diffuse colour ρ_d at `uv`: the texture's, the checker's or
+    /// The diffuse colour ρ_d at `tex`: the texture's, the checker's or
     /// the material's own.
     #[inline]
-    pub fn diffuse_at(&self, uv: Vec2, wl: &SampledWavelengths) -> SampledSpectrum {
-        diffuse_colour(&self.diffuse, &self.checker, &self.texture, uv, wl)
+    pub fn diffuse_at(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
+        diffuse_colour(&self.diffuse, &self.checker, &self.texture, tex, wl)
     }
 
     /// The two lobes (f_d, f_s) = (k_d ρ_d/π, k_s ρ_s (n+2)/(2π) max(0, r·wo)ⁿ)
@@ -113,13 +113,13 @@ impl Phong {
         wo: Vec3,
         wi: Vec3,
         n: Vec3,
-        uv: Vec2,
+        tex: TexCoord,
         wl: &SampledWavelengths,
     ) -> (SampledSpectrum, SampledSpectrum) {
         let mut f_d = SampledSpectrum::ZERO;
         let mut f_s = SampledSpectrum::ZERO;
         if self.kd > 0.0 {
-            f_d = self.diffuse_at(uv, wl) * (self.kd * FRAC_1_PI);
+            f_d = self.diffuse_at(tex, wl) * (self.kd * FRAC_1_PI);
         }
         if self.ks > 0.0 {
             let cos_alpha = reflect(wi, n).dot(wo).max(0.0);
@@ -157,11 +157,11 @@ impl Phong {
         Split { reflect, transmit }
     }
 
-    /// k_a ρ_d(uv): the weight on the ambient radiance.
+    /// k_a ρ_d(tex): the weight on the ambient radiance.
     #[inline]
-    pub fn ambient(&self, uv: Vec2, wl: &SampledWavelengths) -> SampledSpectrum {
+    pub fn ambient(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
         if self.ka > 0.0 {
-            self.diffuse_at(uv, wl) * self.ka
+            self.diffuse_at(tex, wl) * self.ka
         } else {
             SampledSpectrum::ZERO
         }
@@ -205,7 +205,7 @@ mod tests {
                     theta.sin() * phi.sin(),
                     theta.cos(),
                 );
-                let (f_d, f_s) = m.eval(wo, wi, Vec3::Z, Vec2::ZERO, &wl);
+                let (f_d, f_s) = m.eval(wo, wi, Vec3::Z, TexCoord::default(), &wl);
                 let f = (f_d + f_s).0.x;
                 total += f * theta.cos() * theta.sin();
             }
@@ -238,8 +238,8 @@ mod tests {
         let mirror = Vec3::new(-0.6, 0.0, 0.8);
         let off = Vec3::new(-0.5, 0.2, 0.84).normalize();
         assert!(
-            m.eval(wo, mirror, Vec3::Z, Vec2::ZERO, &wl).1 .0.x
-                > m.eval(wo, off, Vec3::Z, Vec2::ZERO, &wl).1 .0.x
+            m.eval(wo, mirror, Vec3::Z, TexCoord::default(), &wl).1 .0.x
+                > m.eval(wo, off, Vec3::Z, TexCoord::default(), &wl).1 .0.x
         );
     }
 }

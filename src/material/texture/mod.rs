@@ -25,33 +25,93 @@
 //! [0, 1]² of (u′, v′), its first row at v′ = 1 (an image's top is up,
 //! as in pbrt-v4 and Mitsuba 3), and beyond it repeats or clamps.
 //!
-//! Filtering is bilinear between texel centres; there are no MIP maps yet,
-//! so a texture seen much smaller than its texels aliases.
+//! Filtering is trilinear over a MIP pyramid (`mip.rs`), the level chosen
+//! by the pixel's footprint on the surface ([`TexCoord`]'s derivatives), so
+//! that a texture seen much smaller than its texels does not alias. An RGB
+//! texture's pyramid averages the linear sRGB colours and fits each level's
+//! texels anew: the sigmoid coefficients are not linear in colour, so their
+//! mean would not be the mean colour, while the mean of the texels' colours
+//! is, under D65, the colour of the mean of their spectra. A spectral
+//! texture's pyramid averages the spectra themselves, exactly.
 
+mod mip;
 mod spectral;
+#[cfg(test)]
+mod tests;
 
+use mip::{level_for, pyramid, trilinear, Level};
 use spectral::SpectralTexels;
 
 use super::checker::{pick, Checker};
-use crate::spectrum::rgb::RgbSigmoid;
+use crate::spectrum::rgb::{RgbSigmoid, RgbToSpectrumTable};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
-use glam::{Vec2, Vec4};
+use glam::{Vec2, Vec3};
 use std::sync::Arc;
 use thiserror::Error;
 
-/// The diffuse colour of `diffuse` and `phong` surfaces at `uv`: the image
+/// Surface coordinates with their screen-space derivatives: what a texture
+/// is looked up with.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct TexCoord {
+    /// The shape's (u, v) (see `geometry::Hit::uv`).
+    pub uv: Vec2,
+    /// ∂(u, v)/∂x, per pixel to the right; zero where unknown.
+    pub duv_dx: Vec2,
+    /// ∂(u, v)/∂y, per pixel down; zero where unknown.
+    pub duv_dy: Vec2,
+}
+
+impl TexCoord {
+    /// Coordinates without a footprint: textures read their finest level.
+    pub fn at(uv: Vec2) -> Self {
+        Self {
+            uv,
+            ..Self::default()
+        }
+    }
+
+    /// The coordinates at a point whose ∂p/∂u, ∂p/∂v are `dpduv` (world
+    /// space, m per unit of u and v) and whose pixel footprint is ∂p/∂x,
+    /// ∂p/∂y (m per pixel): ∂(u, v)/∂x solves ∂p/∂x = ∂p/∂u ∂u/∂x + ∂p/∂v
+    /// ∂v/∂x in the least-squares sense, by the normal equations (pbrt-v4
+    /// §10.1.1, `SurfaceInteraction::ComputeDifferentials`); zero where
+    /// ∂p/∂u and ∂p/∂v are parallel or zero, each held to ±10⁸.
+    pub fn from_footprint(uv: Vec2, dpduv: [Vec3; 2], dpdx: Vec3, dpdy: Vec3) -> Self {
+        let [dpdu, dpdv] = dpduv;
+        let (a00, a01, a11) = (dpdu.dot(dpdu), dpdu.dot(dpdv), dpdv.dot(dpdv));
+        let inv_det = 1.0 / (a00 * a11 - a01 * a01);
+        let inv_det = if inv_det.is_finite() { inv_det } else { 0.0 };
+        let solve = |d: Vec3| {
+            let (b0, b1) = (dpdu.dot(d), dpdv.dot(d));
+            let duv = Vec2::new(a11 * b0 - a01 * b1, a00 * b1 - a01 * b0) * inv_det;
+            let duv = duv.clamp(Vec2::splat(-1e8), Vec2::splat(1e8));
+            if duv.is_finite() {
+                duv
+            } else {
+                Vec2::ZERO
+            }
+        };
+        Self {
+            uv,
+            duv_dx: solve(dpdx),
+            duv_dy: solve(dpdy),
+        }
+    }
+}
+
+/// The diffuse colour of `diffuse` and `phong` surfaces at `tex`: the image
 /// texture's where there is one, else the checker's or the material's own.
 #[inline]
 pub fn diffuse_colour(
     base: &Spectrum,
     checker: &Option<Checker>,
     texture: &Option<Arc<ImageTexture>>,
-    uv: Vec2,
+    tex: TexCoord,
     wl: &SampledWavelengths,
 ) -> SampledSpectrum {
     match texture {
-        Some(t) => t.sample(uv, wl),
-        None => pick(base, checker, uv).sample(wl),
+        Some(t) => t.sample(tex, wl),
+        None => pick(base, checker, tex.uv).sample(wl),
     }
 }
 
@@ -87,9 +147,15 @@ impl UvTransform {
     /// (u′, v′) for the shape's `uv`.
     #[inline]
     pub fn apply(&self, uv: Vec2) -> Vec2 {
-        let p = uv * self.scale;
+        self.apply_vector(uv) + self.offset
+    }
+
+    /// The linear part alone (scale and rotation), for derivatives.
+    #[inline]
+    pub fn apply_vector(&self, duv: Vec2) -> Vec2 {
+        let p = duv * self.scale;
         let (s, c) = self.rotate_rad.sin_cos();
-        Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y) + self.offset
+        Vec2::new(c * p.x - s * p.y, s * p.x + c * p.y)
     }
 }
 
@@ -107,7 +173,7 @@ pub enum TextureError {
     /// The wavelengths are not finite and strictly increasing.
     #[error("the wavelengths are not finite and strictly increasing")]
     Wavelengths,
-    /// A band of the wrong length.
+    /// A picture without texels, or a band of the wrong length.
     #[error("a band holds {found} values for {expected} texels")]
     Size {
         /// Texels of the picture.
@@ -127,21 +193,22 @@ pub enum TextureError {
     },
 }
 
-/// What a texture's texels are.
+/// What a texture's texels are, level by level from the finest.
 #[derive(Clone, Debug, PartialEq)]
 enum Texels {
     /// Jakob–Hanika coefficients, one set per texel.
-    Rgb(Vec<RgbSigmoid>),
+    Rgb(Vec<Level<Vec<RgbSigmoid>>>),
     /// A spectrum per texel on the file's wavelengths.
-    Spectral(SpectralTexels),
+    Spectral(Vec<Level<SpectralTexels>>),
 }
 
-/// A picture of reflectance spectra, one per texel, row-major from the top.
+/// A picture of reflectance spectra, one per texel, row-major from the
+/// top, with its MIP pyramid.
 #[derive(Clone, Debug, PartialEq)]
 pub struct ImageTexture {
-    width: usize,
-    height: usize,
     texels: Texels,
+    /// Level 0's longer side, texels.
+    size: usize,
     /// Beyond [0, 1]².
     pub wrap: Wrap,
     /// From the shape's coordinates to the texture's.
@@ -149,20 +216,35 @@ pub struct ImageTexture {
 }
 
 impl ImageTexture {
-    /// A texture of `width` × `height` texels, row-major from the top; `None`
-    /// if the sizes do not match or one is 0.
-    pub fn new(
-        width: usize,
-        height: usize,
-        texels: Vec<RgbSigmoid>,
+    /// A texture of `width` × `height` linear sRGB colours, row-major from
+    /// the top, each held to [0, 1] (a NaN to 0) and fitted by `table`, at
+    /// every level of its pyramid; `None` if the sizes do not match or one
+    /// is 0.
+    pub fn rgb(
+        (width, height): (usize, usize),
+        rgb: &[[f32; 3]],
+        table: &RgbToSpectrumTable,
         wrap: Wrap,
         transform: UvTransform,
     ) -> Option<Self> {
-        let count = checked_area(width, height)?;
-        (texels.len() == count).then_some(Self {
-            width,
-            height,
-            texels: Texels::Rgb(texels),
+        if rgb.len() != checked_area(width, height)? {
+            return None;
+        }
+        let channel = |c: usize| -> Vec<f32> {
+            let held = |v: f32| if v > 0.0 { v.min(1.0) } else { 0.0 };
+            rgb.iter().map(|p| held(p[c])).collect()
+        };
+        let planes = [channel(0), channel(1), channel(2)];
+        let planes: Vec<&[f32]> = planes.iter().map(Vec::as_slice).collect();
+        let fit = |_: usize, _: usize, p: &[&[f32]]| -> Result<Vec<RgbSigmoid>, ()> {
+            Ok((0..p[0].len())
+                .map(|k| table.lookup([p[0][k], p[1][k], p[2][k]]))
+                .collect())
+        };
+        let levels = pyramid((width, height), &planes, wrap, fit).ok()?;
+        Some(Self {
+            texels: Texels::Rgb(levels),
+            size: width.max(height),
             wrap,
             transform,
         })
@@ -172,65 +254,48 @@ impl ImageTexture {
     /// every texel's reflectance at `wavelengths_nm[b]`, row-major from the
     /// top (what [`SpectralTexels::new`] takes and checks).
     pub fn spectral(
-        width: usize,
-        height: usize,
+        (width, height): (usize, usize),
         wavelengths_nm: &[f32],
         bands: &[&[f32]],
         wrap: Wrap,
         transform: UvTransform,
     ) -> Result<Self, TextureError> {
-        let count = checked_area(width, height).ok_or(TextureError::Size {
+        checked_area(width, height).ok_or(TextureError::Size {
             expected: width.saturating_mul(height),
             found: bands.first().map_or(0, |b| b.len()),
         })?;
+        let make = |w: usize, h: usize, p: &[&[f32]]| SpectralTexels::new(wavelengths_nm, p, w * h);
         Ok(Self {
-            width,
-            height,
-            texels: Texels::Spectral(SpectralTexels::new(wavelengths_nm, bands, count)?),
+            texels: Texels::Spectral(pyramid((width, height), bands, wrap, make)?),
+            size: width.max(height),
             wrap,
             transform,
         })
     }
 
-    /// The reflectance at the shape's `uv`, at the ray's wavelengths.
+    /// The reflectance at `tex`, at the ray's wavelengths: trilinear
+    /// over the pyramid, at the level of `tex`'s footprint.
     #[inline]
-    pub fn sample(&self, uv: Vec2, wl: &SampledWavelengths) -> SampledSpectrum {
-        let st = self.transform.apply(uv);
+    pub fn sample(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
+        let st = self.transform.apply(tex.uv);
+        let dst = [tex.duv_dx, tex.duv_dy].map(|d| self.transform.apply_vector(d));
+        let level = level_for(dst, self.size);
         SampledSpectrum(match &self.texels {
-            Texels::Rgb(t) => self.bilinear(st, |k| t[k].eval4(wl.lambda)),
-            Texels::Spectral(t) => {
-                let w = t.weights(wl.lambda);
-                self.bilinear(st, |k| t.eval(k, &w))
+            Texels::Rgb(levels) => {
+                trilinear(levels, self.wrap, st, level, |t, k| t[k].eval4(wl.lambda))
+            }
+            Texels::Spectral(levels) => {
+                let w = levels[0].texels.weights(wl.lambda);
+                trilinear(levels, self.wrap, st, level, |t, k| t.eval(k, &w))
             }
         })
     }
 
-    /// The blend of the four texels around the texture coordinates `st`,
-    /// each texel `k` (row-major) evaluated by `texel`.
-    #[inline]
-    fn bilinear(&self, st: Vec2, texel: impl Fn(usize) -> Vec4) -> Vec4 {
-        // Texel centres at (i + ½)/W across and (j + ½)/H down from the top
-        let x = st.x * self.width as f32 - 0.5;
-        let y = (1.0 - st.y) * self.height as f32 - 0.5;
-        let (x0, y0) = (x.floor(), y.floor());
-        let (fx, fy) = (x - x0, y - y0);
-        let (i0, j0) = (x0 as i64, y0 as i64);
-        let (i1, j1) = (i0.saturating_add(1), j0.saturating_add(1));
-        let at = |i: i64, j: i64| {
-            let (i, j) = (self.index(i, self.width), self.index(j, self.height));
-            texel(j * self.width + i)
-        };
-        let top = at(i0, j0) * (1.0 - fx) + at(i1, j0) * fx;
-        let bottom = at(i0, j1) * (1.0 - fx) + at(i1, j1) * fx;
-        top * (1.0 - fy) + bottom * fy
-    }
-
-    /// Texel `i` of a row or column of `n`, wrapped or clamped.
-    #[inline]
-    fn index(&self, i: i64, n: usize) -> usize {
-        match self.wrap {
-            Wrap::Repeat => i.rem_euclid(n as i64) as usize,
-            Wrap::Clamp => i.clamp(0, n as i64 - 1) as usize,
+    /// The number of levels of the pyramid, level 0 included.
+    pub fn levels(&self) -> usize {
+        match &self.texels {
+            Texels::Rgb(levels) => levels.len(),
+            Texels::Spectral(levels) => levels.len(),
         }
     }
 }
@@ -238,121 +303,4 @@ impl ImageTexture {
 /// `width · height` if neither is 0 and it does not overflow.
 fn checked_area(width: usize, height: usize) -> Option<usize> {
     (width > 0 && height > 0).then(|| width.checked_mul(height))?
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn wl() -> SampledWavelengths {
-        SampledWavelengths {
-            lambda: Vec4::new(450.0, 520.0, 600.0, 680.0),
-            pdf: Vec4::ONE,
-        }
-    }
-
-    /// Two texels side by side, reflecting 0.2 and 0.6 at every wavelength.
-    fn two(wrap: Wrap, transform: UvTransform) -> ImageTexture {
-        let texels = vec![RgbSigmoid::constant(0.2), RgbSigmoid::constant(0.6)];
-        ImageTexture::new(2, 1, texels, wrap, transform).unwrap()
-    }
-
-    #[test]
-    fn texel_centres_give_their_texels_and_between_them_the_blend() {
-        // Centres at u = 1/4 and 3/4; halfway, the mean of the two; a
-        // quarter of the way, 3:1. f32 arithmetic: 1e-6
-        let t = two(Wrap::Clamp, UvTransform::IDENTITY);
-        for (u, expected) in [(0.25, 0.2), (0.75, 0.6), (0.5, 0.4), (0.375, 0.3)] {
-            let r = t.sample(Vec2::new(u, 0.5), &wl()).0;
-            assert!(
-                (r - Vec4::splat(expected)).abs().max_element() < 1e-6,
-                "u {u}: {r}"
-            );
-        }
-    }
-
-    #[test]
-    fn beyond_the_picture_it_repeats_or_clamps() {
-        let repeat = two(Wrap::Repeat, UvTransform::IDENTITY);
-        let clamp = two(Wrap::Clamp, UvTransform::IDENTITY);
-        let at = |t: &ImageTexture, u: f32| t.sample(Vec2::new(u, 0.5), &wl()).0.x;
-        // Repeat: u + 1 is u, and between u = 3/4 and 5/4 it blends back
-        assert!((at(&repeat, 1.25) - 0.2).abs() < 1e-6);
-        assert!((at(&repeat, 1.0) - 0.4).abs() < 1e-6);
-        assert!((at(&repeat, -0.25) - 0.6).abs() < 1e-6);
-        // Clamp: the edge texel, whatever the distance
-        assert!((at(&clamp, 1.0) - 0.6).abs() < 1e-6);
-        assert!((at(&clamp, 7.5) - 0.6).abs() < 1e-6);
-        assert!((at(&clamp, -3.0) - 0.2).abs() < 1e-6);
-    }
-
-    #[test]
-    fn the_transform_scales_rotates_and_offsets() {
-        // A quarter turn takes (u, v) to (−v, u): the shape's v = −3/4 then
-        // reads u′ = 3/4, the right texel; a scale of 2 in u takes u = 3/8
-        // there too; an offset of ½ takes u = 1/4 there
-        let quarter = UvTransform {
-            rotate_rad: std::f32::consts::FRAC_PI_2,
-            ..UvTransform::IDENTITY
-        };
-        let scaled = UvTransform {
-            scale: Vec2::new(2.0, 1.0),
-            ..UvTransform::IDENTITY
-        };
-        let offset = UvTransform {
-            offset: Vec2::new(0.5, 0.0),
-            ..UvTransform::IDENTITY
-        };
-        for (transform, uv) in [
-            (quarter, Vec2::new(0.5, -0.75)),
-            (scaled, Vec2::new(0.375, 0.5)),
-            (offset, Vec2::new(0.25, 0.5)),
-        ] {
-            let r = two(Wrap::Clamp, transform).sample(uv, &wl()).0.x;
-            assert!((r - 0.6).abs() < 1e-5, "{transform:?} at {uv}: {r}");
-        }
-    }
-
-    #[test]
-    fn the_top_row_is_up() {
-        // A column of two: the first row (top) at v = 3/4
-        let texels = vec![RgbSigmoid::constant(0.9), RgbSigmoid::constant(0.1)];
-        let t = ImageTexture::new(1, 2, texels, Wrap::Clamp, UvTransform::IDENTITY).unwrap();
-        assert!((t.sample(Vec2::new(0.5, 0.75), &wl()).0.x - 0.9).abs() < 1e-6);
-        assert!((t.sample(Vec2::new(0.5, 0.25), &wl()).0.x - 0.1).abs() < 1e-6);
-    }
-
-    #[test]
-    fn a_spectral_texture_blends_spectra_bilinearly() {
-        // Two texels, one flat at 0.2 and one rising from 0.4 at 400 nm to
-        // 0.8 at 700 nm; halfway between their centres the mean of the two
-        // spectra at each wavelength. Half floats: 2.4e-4
-        let wavelengths = [400.0, 700.0];
-        let bands: [&[f32]; 2] = [&[0.2, 0.4], &[0.2, 0.8]];
-        let id = UvTransform::IDENTITY;
-        let t = ImageTexture::spectral(2, 1, &wavelengths, &bands, Wrap::Clamp, id).unwrap();
-        let r = t.sample(Vec2::new(0.5, 0.5), &wl()).0;
-        let rising = |l: f32| 0.4 + 0.4 * (l - 400.0) / 300.0;
-        let expected = wl().lambda.to_array().map(|l| 0.5 * (0.2 + rising(l)));
-        assert!(
-            (r - Vec4::from_array(expected)).abs().max_element() < 2.5e-4,
-            "{r}"
-        );
-        let right = t.sample(Vec2::new(0.75, 0.5), &wl()).0;
-        let expected = wl().lambda.to_array().map(rising);
-        assert!((right - Vec4::from_array(expected)).abs().max_element() < 2.5e-4);
-    }
-
-    #[test]
-    fn sizes_must_match_the_texels() {
-        let texels = vec![RgbSigmoid::constant(0.5); 3];
-        let id = UvTransform::IDENTITY;
-        assert!(ImageTexture::new(2, 2, texels.clone(), Wrap::Clamp, id).is_none());
-        assert!(ImageTexture::new(0, 3, texels.clone(), Wrap::Clamp, id).is_none());
-        assert!(ImageTexture::new(3, 1, texels, Wrap::Clamp, id).is_some());
-        let band: &[f32] = &[0.5; 3];
-        assert!(ImageTexture::spectral(2, 2, &[500.0], &[band], Wrap::Clamp, id).is_err());
-        assert!(ImageTexture::spectral(0, 3, &[500.0], &[band], Wrap::Clamp, id).is_err());
-        assert!(ImageTexture::spectral(3, 1, &[500.0], &[band], Wrap::Clamp, id).is_ok());
-    }
 }

@@ -62,11 +62,7 @@ pub(super) fn diffuse_texture(
     let texture = match read_image(&ctx.base_dir.join(file), &key)? {
         Picture::Rgb(width, height, rgb) => {
             let table = RgbToSpectrumTable::srgb();
-            let texels = rgb
-                .iter()
-                .map(|c| table.lookup(c.map(|v| v.clamp(0.0, 1.0))))
-                .collect();
-            ImageTexture::new(width, height, texels, wrap, transform)
+            ImageTexture::rgb((width, height), &rgb, table, wrap, transform)
         }
         Picture::Spectral(image) => Some(spectral_texture(&image, wrap, transform, &key)?),
     };
@@ -96,7 +92,7 @@ fn spectral_texture(
     }
     let wavelengths: Vec<f32> = nm.iter().map(|&l| l as f32).collect();
     let bands: Vec<&[f32]> = (0..nm.len()).filter_map(|b| image.band(b)).collect();
-    ImageTexture::spectral(width, height, &wavelengths, &bands, wrap, transform).map_err(|e| {
+    ImageTexture::spectral((width, height), &wavelengths, &bands, wrap, transform).map_err(|e| {
         fail(match e {
             TextureError::Value { texel, band, value } => format!(
                 "channel \"{}\" holds {value} at pixel ({}, {}); valid: a reflectance, \
@@ -207,6 +203,7 @@ fn check_size(width: usize, height: usize) -> std::result::Result<(), String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::material::TexCoord;
     use crate::spectrum::SampledWavelengths;
     use glam::Vec4;
 
@@ -253,7 +250,7 @@ mod tests {
             .unwrap();
         for (file, expected) in [("grey8.png", 0.50289), ("grey16.png", 0.21404)] {
             let t = load(&dir, file).unwrap().unwrap();
-            let r = t.sample(Vec2::splat(0.5), &wl()).0;
+            let r = t.sample(TexCoord::at(Vec2::splat(0.5)), &wl()).0;
             assert!(
                 (r - Vec4::splat(expected)).abs().max_element() < 1e-3,
                 "{file}: {r} against {expected}"
@@ -273,7 +270,7 @@ mod tests {
         let expected = Spectrum::rgb_reflectance([rgb.0, rgb.1, rgb.2])
             .unwrap()
             .sample(&wl());
-        let r = t.sample(Vec2::new(0.3, 0.7), &wl());
+        let r = t.sample(TexCoord::at(Vec2::new(0.3, 0.7)), &wl());
         assert!(
             (r.0 - expected.0).abs().max_element() < 0.01,
             "{r:?} against {expected:?}"
@@ -355,7 +352,7 @@ mod tests {
                     pdf: Vec4::ONE,
                 };
                 for uv in [Vec2::new(u, v), Vec2::new(u + 1.0, v - 2.0)] {
-                    let r = t.sample(uv, &wl).0;
+                    let r = t.sample(TexCoord::at(uv), &wl).0;
                     for (k, &l) in lambda.iter().enumerate() {
                         let expected = interpolant(x, y, l as f64) as f32;
                         assert!(
