@@ -26,9 +26,11 @@ The file is written by colour-science's write_spectral_image_Fichet2021
 newton's texture loader is meant to agree with. Needs colour-science,
 numpy and OpenImageIO (the validation venv).
 
-    python3 scenes/textures/make_metamers.py
+    python3 scenes/textures/make_metamers.py            # write both
+    python3 scenes/textures/make_metamers.py --check    # compare, write nothing (CI)
 """
 
+import sys
 from pathlib import Path
 
 import colour
@@ -110,8 +112,8 @@ def write_exr(path: Path, texels: np.ndarray, wavelengths: np.ndarray) -> None:
     write_spectral_image_Fichet2021(msds, path, "float32", spec, shape=(rows, cols, bands))
 
 
-def fixture(path: Path, wavelengths: np.ndarray, spectra: list) -> None:
-    """The six patches' XYZ and linear sRGB under D65 and A."""
+def fixture_text(wavelengths: np.ndarray, spectra: list) -> str:
+    """The six patches' XYZ and linear sRGB under D65 and A, as CSV."""
     srgb = colour.RGB_COLOURSPACES["sRGB"].matrix_XYZ_to_RGB
     lines = [
         "# Colours of the six patches of scenes/textures/metamers.exr (row, column from",
@@ -128,12 +130,39 @@ def fixture(path: Path, wavelengths: np.ndarray, spectra: list) -> None:
             rgb = srgb @ x
             numbers = ",".join(f"{v:.6f}" for v in [*x, *rgb])
             lines.append(f"{k // 3},{k % 3},{name},{numbers}")
-    path.write_text("\n".join(lines) + "\n")
+    return "\n".join(lines) + "\n"
+
+
+def check(exr: Path, csv: Path, texels: np.ndarray, text: str) -> bool:
+    """True if the committed files hold what this script would write, to
+    the last bits numpy's results may differ in between CPUs: the fixture's
+    numbers (written to 6 decimals) within 2e-6, its comments the same but
+    for the version line, and the picture's reflectances as colour-science
+    reads them back within 1e-6 (float32 of values up to 1)."""
+    from colour.io import read_spectral_image_Fichet2021
+
+    def parts(t: str):
+        lines = [l for l in t.splitlines() if not l.startswith("# Written")]
+        rows = [l.split(",") for l in lines if l[0].isdigit()]
+        numbers = np.array([[float(v) for v in r[3:]] for r in rows])
+        return [l for l in lines if not l[0].isdigit()], [r[:3] for r in rows], numbers
+
+    (head, keys, values), (want_head, want_keys, want) = parts(csv.read_text()), parts(text)
+    same_csv = head == want_head and keys == want_keys and np.allclose(values, want, 0, 2e-6)
+    _, read = read_spectral_image_Fichet2021(exr)["T"]
+    same_exr = read.shape == texels.shape and np.allclose(read, texels, 0, 1e-6)
+    for ok, name in [(same_csv, csv), (same_exr, exr)]:
+        print(f"{'ok' if ok else 'DIFFERS'}: {name.relative_to(ROOT)}")
+    return same_csv and same_exr
 
 
 if __name__ == "__main__":
     texels, wavelengths, spectra = picture()
     out = ROOT / "scenes" / "textures" / "metamers.exr"
+    csv = ROOT / "tests" / "fixtures" / "metamers.csv"
+    text = fixture_text(wavelengths, spectra)
+    if "--check" in sys.argv[1:]:
+        sys.exit(0 if check(out, csv, texels, text) else 1)
     write_exr(out, texels, wavelengths)
-    fixture(ROOT / "tests" / "fixtures" / "metamers.csv", wavelengths, spectra)
-    print(f"wrote {out} ({out.stat().st_size} bytes) and tests/fixtures/metamers.csv")
+    csv.write_text(text)
+    print(f"wrote {out} ({out.stat().st_size} bytes) and {csv}")
