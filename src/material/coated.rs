@@ -187,7 +187,7 @@ impl Coated {
                     from_outside: at.from_outside,
                     tir,
                     p_object: at.p_object,
-                    uv: at.uv,
+                    uv: at.tex.uv,
                 };
                 self.split(&interface, wl)
             },
@@ -198,7 +198,7 @@ impl Coated {
     /// The rough stack's f(wo, wi), sr⁻¹ (zero for a smooth one).
     #[inline]
     pub fn f(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -219,7 +219,7 @@ impl Coated {
                     from_outside: at.from_outside,
                     tir: false,
                     p_object: at.p_object,
-                    uv: at.uv,
+                    uv: at.tex.uv,
                 };
                 single * conductor_factor(&d, wo, self.split(&normal, wl).reflect)
             }
@@ -231,7 +231,7 @@ impl Coated {
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     pub fn pdf(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> f32 {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -251,7 +251,7 @@ impl Coated {
         u_choice: f32,
         u: Vec2,
     ) -> Option<(Vec3, BsdfFlags)> {
-        let d = microfacets_at(&self.roughness, at.uv)?;
+        let d = microfacets_at(&self.roughness, at.tex.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;

@@ -73,7 +73,7 @@ impl Conductor {
     /// reflection is a delta, or below the surface).
     #[inline]
     pub fn f(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let Some(m) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(m) = microfacets_at(&self.roughness, at.tex.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -90,7 +90,7 @@ impl Conductor {
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     #[inline]
     pub fn pdf(&self, at: &Shading, wi: Vec3) -> f32 {
-        let Some(m) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(m) = microfacets_at(&self.roughness, at.tex.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -105,7 +105,7 @@ impl Conductor {
     /// metal.
     #[inline]
     pub fn sample(&self, at: &Shading, u: Vec2) -> Option<Vec3> {
-        let m = microfacets_at(&self.roughness, at.uv)?;
+        let m = microfacets_at(&self.roughness, at.tex.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;

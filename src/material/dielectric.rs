@@ -138,7 +138,7 @@ impl Dielectric {
     /// The rough interface's f(wo, wi), sr⁻¹ (zero for a smooth interface).
     #[inline]
     pub fn f(&self, at: &Shading, wi: Vec3) -> SampledSpectrum {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -154,7 +154,7 @@ impl Dielectric {
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     pub fn pdf(&self, at: &Shading, wi: Vec3) -> f32 {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -169,7 +169,7 @@ impl Dielectric {
     /// `u_choice` for reflection or refraction), with which of the two it
     /// is; `None` where it is lost.
     pub fn sample(&self, at: &Shading, u_choice: f32, u: Vec2) -> Option<(Vec3, BsdfFlags)> {
-        let d = microfacets_at(&self.roughness, at.uv)?;
+        let d = microfacets_at(&self.roughness, at.tex.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;

@@ -48,7 +48,7 @@ use super::bsdf::{BsdfFlags, BsdfSample, Shading};
 use super::microfacet::{RoughInterface, TrowbridgeReitz};
 use super::multiple_scattering::{conductor_factor, dielectric_factor};
 use super::scalar_map::{microfacets_at, Roughness};
-use super::{Coated, Conductor, Dielectric, Diffuse, Interface, Split};
+use super::{Coated, Conductor, Dielectric, Diffuse, Interface, Split, TexCoord};
 use crate::geometry::sampling::{cosine_hemisphere, power_heuristic};
 use crate::optics::refract;
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
@@ -138,7 +138,7 @@ fn flip(v: Vec3) -> Vec3 {
 pub(super) struct Walk<'a> {
     layered: &'a Layered,
     wl: &'a SampledWavelengths,
-    uv: Vec2,
+    tex: TexCoord,
     p_object: Vec3,
     /// Index of the medium outside, per wavelength.
     n_outside: SampledSpectrum,
@@ -205,7 +205,14 @@ impl Layered {
         }
         let cos = at.wo.dot(at.n()).max(0.0);
         let n_coat = self.dielectric().ior(wl);
-        let s = self.coat_split(true, cos, at.n_incident, n_coat, (at.p_object, at.uv), wl);
+        let s = self.coat_split(
+            true,
+            cos,
+            at.n_incident,
+            n_coat,
+            (at.p_object, at.tex.uv),
+            wl,
+        );
         1.0 - s.reflect.average()
     }
 
@@ -255,7 +262,7 @@ impl Layered {
         Walk {
             layered: self,
             wl,
-            uv: at.uv,
+            tex: at.tex,
             p_object: at.p_object,
             n_outside: at.n_incident,
             n_coat: d.ior(wl),
@@ -361,7 +368,7 @@ impl Walk<'_> {
 
     fn coat_split(&self, from_above: bool, cos: f32) -> Split {
         let (n_outside, n_coat) = (self.n_outside, self.n_coat);
-        let point = (self.p_object, self.uv);
+        let point = (self.p_object, self.tex.uv);
         self.layered
             .coat_split(from_above, cos, n_outside, n_coat, point, self.wl)
     }
@@ -369,7 +376,7 @@ impl Walk<'_> {
     /// The coat's microfacets at the walk's point; `None` for a smooth coat.
     #[inline]
     fn coat_microfacets(&self) -> Option<TrowbridgeReitz> {
-        self.layered.coat_roughness().map(|r| r.at(self.uv))
+        self.layered.coat_roughness().map(|r| r.at(self.tex.uv))
     }
 
     /// The coat as a rough interface seen from `from_above`'s side (the
@@ -523,9 +530,9 @@ impl Walk<'_> {
             return SampledSpectrum::ZERO;
         }
         match &self.layered.base {
-            LayeredBase::Diffuse(m) => m.eval(self.uv, self.wl),
+            LayeredBase::Diffuse(m) => m.eval(self.tex, self.wl),
             LayeredBase::Conductor(c) => {
-                let Some(d) = microfacets_at(&c.roughness, self.uv) else {
+                let Some(d) = microfacets_at(&c.roughness, self.tex.uv) else {
                     return SampledSpectrum::ZERO;
                 };
                 match d.reflection(wo, wi) {
@@ -553,7 +560,7 @@ impl Walk<'_> {
         }
         match &self.layered.base {
             LayeredBase::Diffuse(_) => wi.z * FRAC_1_PI,
-            LayeredBase::Conductor(c) => match microfacets_at(&c.roughness, self.uv) {
+            LayeredBase::Conductor(c) => match microfacets_at(&c.roughness, self.tex.uv) {
                 Some(d) => d.reflection_pdf(wo, wi),
                 None => 0.0,
             },
@@ -575,11 +582,11 @@ impl Walk<'_> {
                 let wi = cosine_hemisphere(u);
                 (wi.z > 0.0).then(|| Step {
                     wi,
-                    f: m.eval(self.uv, self.wl),
+                    f: m.eval(self.tex, self.wl),
                     pdf: wi.z * FRAC_1_PI,
                 })
             }
-            LayeredBase::Conductor(c) => match microfacets_at(&c.roughness, self.uv) {
+            LayeredBase::Conductor(c) => match microfacets_at(&c.roughness, self.tex.uv) {
                 None => Some(Step {
                     wi: Vec3::new(-wo.x, -wo.y, wo.z),
                     f: c.reflectance(wo.z, self.n_coat, self.wl) / wo.z,

@@ -72,7 +72,7 @@ fn flat_at(at: &Shading, cos_theta_i: f32) -> Interface {
         from_outside: at.from_outside,
         tir: false,
         p_object: at.p_object,
-        uv: at.uv,
+        uv: at.tex.uv,
     }
 }
 
@@ -162,7 +162,7 @@ impl SoapFilm {
     /// The rough film's reflection f(wo, wi), sr⁻¹ (zero for a smooth film
     /// and below the surface).
     pub fn f(&self, at: &Shading, wi: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return SampledSpectrum::ZERO;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -175,7 +175,7 @@ impl SoapFilm {
 
     /// The density of [`Self::sample`] drawing `wi`, per steradian.
     pub fn pdf(&self, at: &Shading, wi: Vec3) -> f32 {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return 0.0;
         };
         let (wo, wi) = (at.frame.to_local(at.wo), at.frame.to_local(wi));
@@ -188,7 +188,7 @@ impl SoapFilm {
     /// A direction reflected about a visible microfacet normal; `None`
     /// below the surface or for a smooth film.
     pub fn sample(&self, at: &Shading, u: Vec2) -> Option<Vec3> {
-        let d = microfacets_at(&self.roughness, at.uv)?;
+        let d = microfacets_at(&self.roughness, at.tex.uv)?;
         let wo = at.frame.to_local(at.wo);
         if wo.z <= 0.0 {
             return None;

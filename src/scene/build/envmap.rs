@@ -1,7 +1,7 @@
 //! `[background] type = "envmap"`: the picture read (OpenEXR, RGB or
 //! spectral, or Radiance HDR), checked, and turned into an [`EnvMap`].
 
-use super::texture::{check_size, read_exr};
+use super::texture::{check_size, read_exr_rgb};
 use super::*;
 use crate::film::spectral_exr::{read_spectral_exr, SpectralExrError, SpectralKind};
 use crate::scene::EnvMap;
@@ -55,7 +55,7 @@ fn read_envmap(file: &Path, rotation: Mat3, scale: f32) -> std::result::Result<E
     let (width, height, rgb) = match ext.as_deref() {
         Some("exr") => match read_spectral_exr(file) {
             Ok(image) => return spectral_envmap(&image, rotation, scale),
-            Err(SpectralExrError::NoSpectralChannels { .. }) => read_exr(file)?,
+            Err(SpectralExrError::NoSpectralChannels { .. }) => read_exr_rgb(file)?,
             Err(e) => return Err(strip_path(&e.to_string(), file)),
         },
         Some("hdr") => read_hdr(file)?,

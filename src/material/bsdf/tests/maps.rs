@@ -108,7 +108,7 @@ fn rough_materials(r: Roughness) -> Vec<(&'static str, Material)> {
 /// `uv`, across an interface of relative index `eta`.
 fn at_uv(wo: Vec3, uv: Vec2, eta: f32) -> Shading {
     Shading {
-        uv,
+        tex: TexCoord::at(uv),
         eta: SampledSpectrum::splat(eta),
         ..Shading::about_z(wo)
     }
