@@ -268,4 +268,45 @@ fn bad_maps_are_refused_naming_the_file() {
     );
     let e = error(&text, &dir);
     assert!(e.contains("valid: path, scale, rotate"), "{e}");
+    let sky = |keys: &str| {
+        scene_toml(
+            "path",
+            &format!("[background]\ntype = \"sky_model\"\n{keys}"),
+        )
+    };
+    for (keys, key, why) in [
+        (
+            "turbidity = 2\n",
+            "background.sun_elevation_deg",
+            "needs the sun's elevation",
+        ),
+        (
+            "sun_elevation_deg = 95\n",
+            "background.sun_elevation_deg",
+            "from 0 to 90",
+        ),
+        (
+            "sun_elevation_deg = 30\nturbidity = 30\n",
+            "background.turbidity",
+            "range 1–10",
+        ),
+        (
+            "sun_elevation_deg = 30\nground_albedo = 2\n",
+            "background.ground_albedo",
+            "range 0–1",
+        ),
+        (
+            "sun_elevation_deg = 30\nsun_radius_deg = 0\n",
+            "background.sun_radius_deg",
+            "(0°, 90°)",
+        ),
+        (
+            "sun_elevation_deg = 30\npath = \"x.exr\"\n",
+            "background.path",
+            "valid: sun_elevation_deg",
+        ),
+    ] {
+        let e = error(&sky(keys), &dir);
+        assert!(e.contains(key) && e.contains(why), "{keys}: {e}");
+    }
 }

@@ -254,7 +254,7 @@ impl Vertex<'_> {
     ) -> SampledSpectrum {
         let si = self.si;
         let (wi, pdf) = scene.background.sample_direction(sampler.next_2d());
-        if !si.lit_from(wi) {
+        if pdf <= 0.0 || !si.lit_from(wi) {
             return SampledSpectrum::ZERO;
         }
         let (f_d, f_s) = si.mat.f(&self.sh, wi, wl);

@@ -7,6 +7,7 @@
 //! ([`StarField`]); or an environment map ([`EnvMap`]).
 
 use super::envmap::EnvMap;
+use super::sky_model::SkyLight;
 use super::stars::StarField;
 use crate::geometry::sampling::uniform_sphere;
 use crate::geometry::Frame;
@@ -23,6 +24,54 @@ pub const UNIFORM_SPHERE_PDF: f32 = (1.0 / (4.0 * PI)) as f32;
 /// (the rest go uniformly over the sphere, for the sky around it).
 const SUN_SHARE: f32 = 0.5;
 
+/// A disc in the sky: the cone of directions within an angle of its centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Disc {
+    /// Unit direction towards its centre.
+    pub direction: DVec3,
+    /// cos of its angular radius.
+    pub cos_radius: f64,
+}
+
+impl Disc {
+    /// The disc about the unit `direction` with cos ρ = `cos_radius`.
+    pub fn new(direction: DVec3, cos_radius: f64) -> Self {
+        Self {
+            direction,
+            cos_radius,
+        }
+    }
+
+    /// Whether a ray along the unit vector `dir` looks into the disc; in
+    /// f64, since a disc a quarter of a degree wide has 1 − cos ρ ≈ 10⁻⁵,
+    /// which f32 resolves only to 3″.
+    pub fn covers(&self, dir: Vec3) -> bool {
+        dir.as_dvec3().normalize().dot(self.direction) >= self.cos_radius
+    }
+
+    /// The disc's solid angle, 2π (1 − cos ρ), sr.
+    pub fn solid_angle(&self) -> f64 {
+        2.0 * PI * (1.0 - self.cos_radius)
+    }
+
+    /// A direction uniform over the disc's cone from `u` ∈ [0, 1)², about
+    /// its [`Frame`]. The polar angle is found in f64, where
+    /// 1 − cos θ = u.x (1 − cos ρ) keeps its digits (1 − cos ρ is 10⁻⁵ for
+    /// the real Sun); the tangential components that carry it are then
+    /// exact to f32's relative precision.
+    pub fn sample(&self, u: Vec2) -> Vec3 {
+        let one_minus_cos = u.x as f64 * (1.0 - self.cos_radius);
+        let sin_theta = (one_minus_cos * (2.0 - one_minus_cos)).max(0.0).sqrt();
+        let phi = 2.0 * PI * u.y as f64;
+        let local = DVec3::new(
+            sin_theta * phi.cos(),
+            sin_theta * phi.sin(),
+            1.0 - one_minus_cos,
+        );
+        Frame::from_normal(self.direction.as_vec3()).to_world(local.as_vec3())
+    }
+}
+
 /// A sun in the sky: a disc of uniform radiance (no limb darkening).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Sun {
@@ -35,33 +84,20 @@ pub struct Sun {
 }
 
 impl Sun {
-    /// Whether a ray along the unit vector `dir` looks into the disc; in
-    /// f64, since a disc a quarter of a degree wide has 1 − cos ρ ≈ 10⁻⁵,
-    /// which f32 resolves only to 3″.
+    fn disc(&self) -> Disc {
+        Disc::new(self.direction, self.cos_radius)
+    }
+
     fn covers(&self, dir: Vec3) -> bool {
-        dir.as_dvec3().normalize().dot(self.direction) >= self.cos_radius
+        self.disc().covers(dir)
     }
 
-    /// The disc's solid angle, 2π (1 − cos ρ), sr.
     fn solid_angle(&self) -> f64 {
-        2.0 * PI * (1.0 - self.cos_radius)
+        self.disc().solid_angle()
     }
 
-    /// A direction uniform over the disc's cone from `u` ∈ [0, 1)², about
-    /// the sun's [`Frame`]. The polar angle is found in f64, where
-    /// 1 − cos θ = u.x (1 − cos ρ) keeps its digits (1 − cos ρ is 10⁻⁵ for
-    /// the real Sun); the tangential components that carry it are then
-    /// exact to f32's relative precision.
     fn sample(&self, u: Vec2) -> Vec3 {
-        let one_minus_cos = u.x as f64 * (1.0 - self.cos_radius);
-        let sin_theta = (one_minus_cos * (2.0 - one_minus_cos)).max(0.0).sqrt();
-        let phi = 2.0 * PI * u.y as f64;
-        let local = DVec3::new(
-            sin_theta * phi.cos(),
-            sin_theta * phi.sin(),
-            1.0 - one_minus_cos,
-        );
-        Frame::from_normal(self.direction.as_vec3()).to_world(local.as_vec3())
+        self.disc().sample(u)
     }
 }
 
@@ -85,6 +121,8 @@ pub enum Background {
     Stars(StarField),
     /// An equirectangular picture of the radiance from every direction.
     EnvMap(Arc<EnvMap>),
+    /// The Hošek–Wilkie sky and sun.
+    SkyModel(Arc<SkyLight>),
 }
 
 impl Background {
@@ -107,6 +145,7 @@ impl Background {
             }
             Background::Stars(_) => false,
             Background::EnvMap(map) => map.is_black(),
+            Background::SkyModel(sky) => sky.radiant_integral() <= 0.0,
         }
     }
 
@@ -133,6 +172,7 @@ impl Background {
             }
             Background::Stars(field) => field.radiant_integral(),
             Background::EnvMap(map) => map.radiant_integral(),
+            Background::SkyModel(sky) => sky.radiant_integral(),
         }
     }
 
@@ -146,6 +186,7 @@ impl Background {
     pub fn sample_direction(&self, u: Vec2) -> (Vec3, f32) {
         match self {
             Background::EnvMap(map) => map.sample(u),
+            Background::SkyModel(sky) => sky.sample(u),
             Background::Sky { sun: Some(sun), .. } => {
                 let dir = if u.x < SUN_SHARE {
                     sun.sample(Vec2::new(u.x / SUN_SHARE, u.y))
@@ -164,6 +205,7 @@ impl Background {
     pub fn direction_pdf(&self, dir: Vec3) -> f32 {
         match self {
             Background::EnvMap(map) => map.pdf(dir),
+            Background::SkyModel(sky) => sky.pdf(dir),
             Background::Sky { sun: Some(sun), .. } => {
                 let in_disc = if sun.covers(dir) {
                     SUN_SHARE / sun.solid_angle() as f32
@@ -200,6 +242,7 @@ impl Background {
             }
             Background::Stars(field) => field.eval(dir.as_dvec3().normalize(), wl),
             Background::EnvMap(map) => map.eval(dir, wl),
+            Background::SkyModel(sky) => sky.eval(dir, wl),
         }
     }
 }

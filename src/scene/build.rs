@@ -384,11 +384,11 @@ fn whitted_settings(w: &WhittedDef, ctx: &Context, path: &KeyPath) -> Result<Whi
 
 /// The Whitted tree's shadow rays to the background when the scene does
 /// not say: [`ENV_SAMPLES`] for a background that is a light of its own
-/// (an environment map), none for the classic backgrounds, which the tree
+/// (an environment map, the sky model), none for the classic backgrounds, which the tree
 /// sees only as the colour of the rays that leave.
 fn default_env_samples(w: &WhittedDef, background: &Background) -> Option<u32> {
     match (w.env_samples, background) {
-        (None, Background::EnvMap(_)) => Some(ENV_SAMPLES),
+        (None, Background::EnvMap(_) | Background::SkyModel(_)) => Some(ENV_SAMPLES),
         _ => None,
     }
 }

@@ -2,15 +2,10 @@
 //! (latitude–longitude) picture of the radiance arriving from every
 //! direction.
 //!
-//! **Directions.** In the map's own frame (the world's, turned by the
-//! scene's `rotate`), a direction d has polar angle θ = acos d_y from +y and
-//! azimuth φ = atan2(d_x, −d_z); the picture's column is u = φ / 2π and its
-//! row v = θ / π from the top. So the top row is straight up, the middle
-//! row the horizon, the centre of the picture looks along +z, its left and
-//! right edges along −z, and a quarter of the way across is +x: Mitsuba 3's
-//! `envmap` convention, so the same file lights a scene the same way in
-//! both. Between texel centres the radiance is bilinear, wrapping across
-//! the seam in u and clamped at the poles.
+//! **Directions.** The picture is a [`LatLong`] grid, turned by the
+//! scene's `rotate`: Mitsuba 3's `envmap` convention, so the same file
+//! lights a scene the same way in both. Between texel centres the radiance
+//! is bilinear, wrapping across the seam in u and clamped at the poles.
 //!
 //! **Spectra.** An RGB texel is an illuminant, as newton's RGB emission is
 //! (`Spectrum::rgb_illuminant`, pbrt-v4's `RGBIlluminantSpectrum`): the
@@ -19,21 +14,18 @@
 //! file's radiance spectrum, linear between its wavelengths and held at the
 //! end values beyond them.
 //!
-//! **Sampling.** Directions are drawn from a piecewise-constant density over
-//! the map's cells (pbrt-v4 §12.5.3, `ImageInfiniteLight`): each cell
-//! weighed by the mean of the bilinear radiance over it (a texel and its
-//! eight neighbours, with weights ⅛, ¾, ⅛ along each axis, so a cell that
-//! any light reaches by interpolation can be drawn) times its solid angle.
-//! Within a cell, cos θ and φ are uniform, so the density over solid angle
-//! is the cell's probability over its solid angle, exactly: a constant map
-//! is drawn with 1/(4π) everywhere. The weight of an RGB texel is its
-//! luminance Y; of a spectral one its integral over 360–830 nm.
+//! **Sampling.** Directions are drawn from the grid's piecewise-constant
+//! density ([`LatLong`]), each cell weighed by the mean of the bilinear
+//! radiance over it (a texel and its eight neighbours, with weights ⅛, ¾, ⅛
+//! along each axis, so a cell that any light reaches by interpolation can
+//! be drawn) times its solid angle: a constant map is drawn with 1/(4π)
+//! everywhere. The weight of an RGB texel is its luminance Y; of a
+//! spectral one its integral over 360–830 nm.
 
-use crate::geometry::distribution::Distribution2D;
+use super::latlong::LatLong;
 use crate::spectrum::rgb::{RgbSigmoid, RgbToSpectrumTable};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
-use glam::{DVec3, Mat3, Vec2, Vec3, Vec4};
-use std::f64::consts::PI;
+use glam::{Mat3, Vec2, Vec3, Vec4};
 
 /// Luminance of linear sRGB (ITU-R BT.709 primaries, D65 white: the Y row
 /// of the sRGB-to-XYZ matrix).
@@ -62,13 +54,8 @@ pub struct EnvMap {
     texels: Texels,
     /// Multiplier of every texel.
     scale: f32,
-    /// From the map's frame to the world's, and back.
-    to_world: Mat3,
-    to_map: Mat3,
-    /// cos θ at the top edge of each row and the bottom of the last:
-    /// height + 1 values from 1 to −1.
-    cos_edges: Vec<f64>,
-    distribution: Distribution2D,
+    /// The picture's directions and their density.
+    grid: LatLong,
     /// ∫∫ L dω dλ, for the power light sampler.
     radiant_integral: f64,
 }
@@ -157,25 +144,15 @@ impl EnvMap {
         if width == 0 || height == 0 || weights.len() != width * height {
             return Err("the picture has no pixels".into());
         }
-        let cos_edges: Vec<f64> = (0..=height)
-            .map(|j| (PI * j as f64 / height as f64).cos())
-            .collect();
-        let cells = cell_weights(weights, width, height, &cos_edges);
-        let distribution = Distribution2D::new(&cells, width, height)
+        let grid = LatLong::new(&cell_means(weights, width, height), width, height, rotation)
             .ok_or_else(|| "the picture has no pixels".to_string())?;
-        // Σ cells = Σ mean weight · Δcos θ; times 2π / width, the solid
-        // angle per unit Δcos θ of one cell
-        let radiant_integral =
-            cells.iter().sum::<f64>() * 2.0 * PI / width as f64 * per_weight * scale as f64;
+        let radiant_integral = grid.integral() * per_weight * scale as f64;
         Ok(Self {
             width,
             height,
             texels,
             scale,
-            to_world: rotation,
-            to_map: rotation.transpose(),
-            cos_edges,
-            distribution,
+            grid,
             radiant_integral,
         })
     }
@@ -221,7 +198,7 @@ impl EnvMap {
 
     /// The radiance arriving from `-dir` for a ray along the unit `dir`.
     pub fn eval(&self, dir: Vec3, wl: &SampledWavelengths) -> SampledSpectrum {
-        let (u, v) = self.uv(dir);
+        let (u, v) = self.grid.uv(dir);
         let x = u * self.width as f32 - 0.5;
         let y = v * self.height as f32 - 0.5;
         let (x0, y0) = (x.floor(), y.floor());
@@ -267,55 +244,22 @@ impl EnvMap {
         }
     }
 
-    /// The picture's (u, v) ∈ [0, 1]² of the unit world direction `dir`.
-    #[inline]
-    fn uv(&self, dir: Vec3) -> (f32, f32) {
-        let d = (self.to_map * dir).as_dvec3().normalize_or_zero();
-        let u = (d.x.atan2(-d.z) / (2.0 * PI)).rem_euclid(1.0);
-        let v = d.y.clamp(-1.0, 1.0).acos() / PI;
-        (u as f32, v as f32)
-    }
-
     /// A direction towards the map from `u` ∈ [0, 1)², and its solid-angle
     /// density, sr⁻¹ ([`EnvMap::pdf`]).
     pub fn sample(&self, u: Vec2) -> (Vec3, f32) {
-        let (p, pdf) = self.distribution.sample(u);
-        let h = self.height as f64;
-        let y = p.y as f64 * h;
-        let j = (y as usize).min(self.height - 1);
-        let (top, bottom) = (self.cos_edges[j], self.cos_edges[j + 1]);
-        // Uniform in cos θ within the row: the cell's solid angle evenly
-        let cos_theta = top + (y - j as f64).clamp(0.0, 1.0) * (bottom - top);
-        let sin_theta = (1.0 - cos_theta * cos_theta).max(0.0).sqrt();
-        let phi = 2.0 * PI * p.x as f64;
-        let local = DVec3::new(sin_theta * phi.sin(), cos_theta, -sin_theta * phi.cos());
-        let dir = (self.to_world * local.as_vec3()).normalize();
-        (dir, self.solid_angle_pdf(pdf, j))
+        self.grid.sample(u)
     }
 
-    /// The density with which [`EnvMap::sample`] draws the unit `dir`,
-    /// sr⁻¹: its cell's probability over the cell's solid angle.
+    /// The density with which [`EnvMap::sample`] draws the unit `dir`, sr⁻¹.
     pub fn pdf(&self, dir: Vec3) -> f32 {
-        let (u, v) = self.uv(dir);
-        let j = ((v * self.height as f32) as usize).min(self.height - 1);
-        let row_centre = (j as f32 + 0.5) / self.height as f32;
-        self.solid_angle_pdf(self.distribution.pdf(Vec2::new(u, row_centre)), j)
-    }
-
-    /// The density over solid angle of a point of density `pdf` over the
-    /// unit square in row `j`: a cell is 1/(W H) of the square and
-    /// (2π / W)(cos θ_top − cos θ_bottom) sr.
-    fn solid_angle_pdf(&self, pdf: f32, j: usize) -> f32 {
-        let dcos = self.cos_edges[j] - self.cos_edges[j + 1];
-        (pdf as f64 / (2.0 * PI * self.height as f64 * dcos)) as f32
+        self.grid.pdf(dir)
     }
 }
 
-/// Each cell's sampling weight: the mean over it of the bilinear
-/// interpolation of the texels' `weights` (⅛, ¾, ⅛ of the texel before,
-/// itself and the one after, along each axis; wrapping in u, clamped in v),
-/// times Δcos θ of its row, to which its solid angle is proportional.
-fn cell_weights(weights: &[f64], width: usize, height: usize, cos_edges: &[f64]) -> Vec<f64> {
+/// Each cell's mean of the bilinear interpolation of the texels' `weights`
+/// (⅛, ¾, ⅛ of the texel before, itself and the one after, along each axis;
+/// wrapping in u, clamped in v).
+fn cell_means(weights: &[f64], width: usize, height: usize) -> Vec<f64> {
     const K: [f64; 3] = [0.125, 0.75, 0.125];
     let along_rows: Vec<f64> = (0..width * height)
         .map(|t| {
@@ -334,7 +278,7 @@ fn cell_weights(weights: &[f64], width: usize, height: usize, cos_edges: &[f64])
                     K[k] * along_rows[jj * width + i]
                 })
                 .sum();
-            mean * (cos_edges[j] - cos_edges[j + 1])
+            mean
         })
         .collect()
 }
@@ -373,7 +317,9 @@ mod tests {
     use super::*;
     use crate::geometry::chi2::{critical, directions_chi2};
     use crate::scene::background::UNIFORM_SPHERE_PDF;
+    use glam::DVec3;
     use rand::Rng;
+    use std::f64::consts::PI;
 
     fn wl() -> SampledWavelengths {
         SampledWavelengths {
@@ -486,9 +432,13 @@ mod tests {
         let map = lumpy();
         let draw = |rng: &mut rand_pcg::Pcg32| Some(map.sample(Vec2::new(rng.gen(), rng.gen())).0);
         let wrong = |d: Vec3| {
-            let (u, v) = map.uv(d);
+            // The cell's density spread as if uniform in v, not cos θ
+            let (_, v) = map.grid.uv(d);
+            let h = map.height as f64;
+            let j = ((v as f64 * h) as usize).min(map.height - 1) as f64;
+            let dcos = (PI * j / h).cos() - (PI * (j + 1.0) / h).cos();
             let sin = (PI * v as f64).sin().max(1e-9);
-            map.distribution.pdf(Vec2::new(u, v)) as f64 / (2.0 * PI * PI * sin)
+            map.pdf(d) as f64 * dcos * h / (PI * sin)
         };
         let t = directions_chi2(300_000, draw, wrong);
         assert!(t.stat > critical(t.dof), "χ² {:.1}, {} dof", t.stat, t.dof);
@@ -503,12 +453,11 @@ mod tests {
         let mut rng = rand::thread_rng();
         for _ in 0..20_000 {
             let d = direction(rng.gen::<f64>() * PI, rng.gen::<f64>() * 2.0 * PI);
-            let d = map.to_world * d;
             if map.eval(d, &wl()).0.max_element() > 0.0 {
                 assert!(map.pdf(d) > 0.0, "{d}");
             }
         }
-        let down = map.to_world * Vec3::NEG_Y;
+        let down = map.grid.cell_centre(7, 15);
         assert_eq!(map.pdf(down), 0.0);
     }
 

@@ -13,6 +13,7 @@ mod emitters;
 mod envmap;
 mod error;
 pub mod format;
+mod latlong;
 mod light;
 pub mod sky_model;
 mod stars;

@@ -1,9 +1,12 @@
-//! `[background] type = "envmap"`: the picture read (OpenEXR, RGB or
-//! spectral, or Radiance HDR), checked, and turned into an [`EnvMap`].
+//! The backgrounds that are lights of their own: `[background] type =
+//! "envmap"` (the picture read, OpenEXR, RGB or spectral, or Radiance HDR,
+//! checked, and turned into an [`EnvMap`]) and `type = "sky_model"` (the
+//! Hošek–Wilkie sky, [`SkyLight`]).
 
 use super::texture::{check_size, read_exr_rgb};
 use super::*;
 use crate::film::spectral_exr::{read_spectral_exr, SpectralExrError, SpectralKind};
+use crate::scene::sky_model::{SkyLight, SkyModel};
 use crate::scene::EnvMap;
 use glam::Mat3;
 
@@ -28,6 +31,58 @@ pub(super) fn envmap(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Result
     let fail = |why: String| BuildError::new(&key, format!("{}: {why}", full.display()));
     let map = read_envmap(&full, rotation, scale).map_err(fail)?;
     Ok(Background::EnvMap(Arc::new(map)))
+}
+
+/// The Hošek–Wilkie sky of `b`, whose kind is `"sky_model"`: the sun's
+/// elevation is required, the turbidity is 3 and the ground's albedo 0.3
+/// (Mitsuba 3's `sunsky` defaults) unless given, the disc the real Sun's.
+pub(super) fn sky_model(b: &BackgroundDef, path: &KeyPath) -> Result<Background> {
+    let Some(elevation) = b.sun_elevation_deg else {
+        return Err(BuildError::new(
+            &path.key("sun_elevation_deg"),
+            "a sky_model background needs the sun's elevation, 0 to 90 degrees",
+        ));
+    };
+    let number = |v: Option<f64>, default: f64, key: &str| -> Result<(f64, KeyPath)> {
+        let at = path.key(key);
+        Ok((finite_f64(v.unwrap_or(default), &at)?, at))
+    };
+    let (elevation, e_at) = number(Some(elevation), 0.0, "sun_elevation_deg")?;
+    if !(0.0..=90.0).contains(&elevation) {
+        return Err(BuildError::new(
+            &e_at,
+            format!(
+                "must be from 0 to 90 degrees (the Hošek–Wilkie model's range), got {elevation}"
+            ),
+        ));
+    }
+    let (turbidity, t_at) = number(b.turbidity, 3.0, "turbidity")?;
+    let (albedo, a_at) = number(b.ground_albedo, 0.3, "ground_albedo")?;
+    let (azimuth, z_at) = number(b.sun_azimuth_deg, 0.0, "sun_azimuth_deg")?;
+    // Each check names the key whose value it refuses
+    let key_of = |why: &str| {
+        [
+            ("elevation", &e_at),
+            ("turbidity", &t_at),
+            ("albedo", &a_at),
+            ("azimuth", &z_at),
+        ]
+        .into_iter()
+        .find(|(word, _)| why.contains(word))
+        .map_or_else(|| path.clone(), |(_, at)| at.clone())
+    };
+    let fail = |why: String| BuildError::new(&key_of(&why), why);
+    let mut model = SkyModel::new(elevation.to_radians(), turbidity, albedo)
+        .and_then(|m| m.with_sun_azimuth(azimuth.to_radians()))
+        .map_err(fail)?;
+    if let Some(r) = b.sun_radius_deg {
+        let at = path.key("sun_radius_deg");
+        model = model
+            .with_sun_radius(finite_f64(r, &at)?.to_radians())
+            .map_err(|why| BuildError::new(&at, why))?;
+    }
+    let sky = SkyLight::new(model).map_err(|why| BuildError::new(path, why))?;
+    Ok(Background::SkyModel(Arc::new(sky)))
 }
 
 /// The map's frame to the world's: `rotate = { axis, angle_deg }`.
@@ -93,7 +148,7 @@ fn spectral_envmap(
         ));
     }
     let (width, height) = (image.width() as usize, image.height() as usize);
-    check_size(width, height)?;
+    check_size(width, height, "an environment map")?;
     let lambda_nm: Vec<f32> = image.wavelengths_nm().iter().map(|&l| l as f32).collect();
     let n = lambda_nm.len();
     let mut values = vec![0.0f32; width * height * n];
@@ -114,7 +169,7 @@ fn read_hdr(file: &Path) -> std::result::Result<(usize, usize, Vec<[f32; 3]>), S
         .map_err(|e| format!("not a readable Radiance HDR file: {e}"))?;
     let (w, h) = decoder.dimensions();
     let (width, height) = (w as usize, h as usize);
-    check_size(width, height)?;
+    check_size(width, height, "an environment map")?;
     let picture = image::DynamicImage::from_decoder(decoder)
         .map_err(|e| format!("not a readable Radiance HDR file: {e}"))?;
     let rgb: Vec<[f32; 3]> = picture.to_rgb32f().pixels().map(|p| p.0).collect();

@@ -21,6 +21,11 @@ pub(super) fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Re
             ("path", b.path.is_some()),
             ("scale", b.scale.is_some()),
             ("rotate", b.rotate.is_some()),
+            ("sun_elevation_deg", b.sun_elevation_deg.is_some()),
+            ("sun_azimuth_deg", b.sun_azimuth_deg.is_some()),
+            ("turbidity", b.turbidity.is_some()),
+            ("ground_albedo", b.ground_albedo.is_some()),
+            ("sun_radius_deg", b.sun_radius_deg.is_some()),
         ];
         for (key, present) in given {
             if present && !allowed.contains(&key) {
@@ -84,6 +89,16 @@ pub(super) fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Re
         BackgroundKind::Envmap => {
             only(&["path", "scale", "rotate"])?;
             super::envmap::envmap(b, ctx, path)
+        }
+        BackgroundKind::SkyModel => {
+            only(&[
+                "sun_elevation_deg",
+                "sun_azimuth_deg",
+                "turbidity",
+                "ground_albedo",
+                "sun_radius_deg",
+            ])?;
+            super::envmap::sky_model(b, path)
         }
         BackgroundKind::Stars => {
             only(&["count", "radius_deg", "brightness", "seed"])?;

@@ -18,7 +18,7 @@ use super::*;
 use crate::material::{Roughness, ScalarTexture, ThicknessField, UvTransform, Wrap};
 use crate::spectrum::color::{srgb_decode, srgb_to_xyz_matrix};
 use glam::Vec2;
-use texture::MAX_TEXELS;
+use texture::check_size;
 
 /// The keys a roughness map and a thickness map share: the image, its
 /// channel and encoding, and how it lies on the surface.
@@ -154,7 +154,7 @@ fn scalar_map(
 }
 
 /// The map from the shape's (u, v) to the picture's.
-fn uv_transform(
+pub(super) fn uv_transform(
     (scale, offset, rotate_deg): (Option<[f64; 2]>, Option<[f64; 2]>, Option<f64>),
     path: &KeyPath,
 ) -> Result<UvTransform> {
@@ -273,15 +273,6 @@ fn luminance([r, g, b]: &[Vec<f32>; 3]) -> Vec<f32> {
         .collect()
 }
 
-/// Refuses pictures larger than a map may be.
-fn check_size(width: usize, height: usize) -> std::result::Result<(), String> {
-    match width.checked_mul(height) {
-        Some(n) if n <= MAX_TEXELS => Ok(()),
-        _ => Err(format!(
-            "{width} × {height} pixels is more than a map may have ({MAX_TEXELS})"
-        )),
-    }
-}
 
 /// A PNG's channels as stored values over their maximum, decoded from sRGB
 /// (but its alpha) with `encoding = "srgb"`.
@@ -293,7 +284,7 @@ fn read_png(file: &Path, encoding: Option<EncodingDef>) -> std::result::Result<C
         .decode()
         .map_err(|e| format!("not a readable PNG: {e}"))?;
     let (width, height) = (picture.width() as usize, picture.height() as usize);
-    check_size(width, height)?;
+    check_size(width, height, "a map")?;
     let (has_colour, has_alpha) = (picture.color().has_color(), picture.color().has_alpha());
     let rgba = picture.to_rgba32f();
     let decode = |v: f32| match encoding {
@@ -321,7 +312,7 @@ fn read_exr(file: &Path) -> std::result::Result<Channels, String> {
         .first()
         .map(|h| h.layer_size)
         .unwrap_or_default();
-    check_size(size.width(), size.height())?;
+    check_size(size.width(), size.height(), "a map")?;
     let image = read()
         .no_deep_data()
         .largest_resolution_level()

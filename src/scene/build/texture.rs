@@ -1,13 +1,13 @@
 //! Image textures of the scene file: the picture read (PNG, RGB OpenEXR or
 //! spectral OpenEXR) and every texel's reflectance spectrum made once, here.
 
+use super::scalar_map::uv_transform;
 use super::*;
 use crate::film::spectral_exr::{is_spectral_channel, read_reflectance_exr, SpectralImage};
 use crate::material::{ImageTexture, TextureError, UvTransform, Wrap};
 use crate::spectrum::color::srgb_decode;
 use crate::spectrum::rgb::RgbToSpectrumTable;
 use crate::spectrum::{LAMBDA_MAX_NM, LAMBDA_MIN_NM};
-use glam::Vec2;
 
 /// The most texels an image texture may have (8192 × 8192): an RGB
 /// texture's spectra take 12 bytes each.
@@ -41,19 +41,7 @@ pub(super) fn diffuse_texture(
     else {
         return Ok(None);
     };
-    let pair = |v: &Option<[f64; 2]>, default: f32, key: &str| -> Result<Vec2> {
-        let [u, w] = v.unwrap_or([default as f64; 2]);
-        let key = path.key(key);
-        Ok(Vec2::new(
-            finite(u, &key.index(0))?,
-            finite(w, &key.index(1))?,
-        ))
-    };
-    let transform = UvTransform {
-        scale: pair(uv_scale, 1.0, "uv_scale")?,
-        rotate_rad: finite(uv_rotate_deg.unwrap_or(0.0), &path.key("uv_rotate_deg"))?.to_radians(),
-        offset: pair(uv_offset, 0.0, "uv_offset")?,
-    };
+    let transform = uv_transform((*uv_scale, *uv_offset, *uv_rotate_deg), path)?;
     let wrap = match wrap {
         None | Some(WrapDef::Repeat) => Wrap::Repeat,
         Some(WrapDef::Clamp) => Wrap::Clamp,
@@ -81,7 +69,7 @@ fn spectral_texture(
 ) -> Result<ImageTexture> {
     let fail = |why: String| BuildError::new(key, format!("{}: {why}", image.path().display()));
     let (width, height) = (image.width() as usize, image.height() as usize);
-    check_size(width, height).map_err(fail)?;
+    check_size(width, height, "an image texture").map_err(fail)?;
     let nm = image.wavelengths_nm();
     let (first, last) = (nm[0], nm[nm.len() - 1]);
     if last < LAMBDA_MIN_NM as f64 || first > LAMBDA_MAX_NM as f64 {
@@ -154,7 +142,7 @@ fn read_png(file: &Path) -> std::result::Result<Picture, String> {
         .decode()
         .map_err(|e| format!("not a readable PNG: {e}"))?;
     let (width, height) = (picture.width() as usize, picture.height() as usize);
-    check_size(width, height)?;
+    check_size(width, height, "an image texture")?;
     let rgb = picture
         .to_rgb32f()
         .pixels()
@@ -182,7 +170,7 @@ pub(super) fn read_exr_rgb(
         .first()
         .map(|h| h.layer_size)
         .unwrap_or_default();
-    check_size(size.width(), size.height())?;
+    check_size(size.width(), size.height(), "an image texture")?;
     let image = read_first_rgba_layer_from_file(
         file,
         |size, _| (size.width(), vec![[0f32; 3]; size.area()]),
@@ -199,12 +187,17 @@ pub(super) fn read_exr_rgb(
     Ok((width, height, pixels))
 }
 
-/// Refuses pictures too large to hold as spectra.
-pub(super) fn check_size(width: usize, height: usize) -> std::result::Result<(), String> {
+/// Refuses pictures too large to hold: `what` (an image texture, a map,
+/// an environment map) may have at most [`MAX_TEXELS`] texels.
+pub(super) fn check_size(
+    width: usize,
+    height: usize,
+    what: &str,
+) -> std::result::Result<(), String> {
     match width.checked_mul(height) {
         Some(n) if n <= MAX_TEXELS => Ok(()),
         _ => Err(format!(
-            "{width} × {height} pixels is more than an image texture may have ({MAX_TEXELS})"
+            "{width} × {height} pixels is more than {what} may have ({MAX_TEXELS})"
         )),
     }
 }
@@ -213,6 +206,7 @@ pub(super) fn check_size(width: usize, height: usize) -> std::result::Result<(),
 mod tests {
     use super::*;
     use crate::material::TexCoord;
+    use glam::Vec2;
     use crate::spectrum::SampledWavelengths;
     use glam::Vec4;
 

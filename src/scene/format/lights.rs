@@ -10,7 +10,8 @@ use serde::Deserialize;
 #[serde(deny_unknown_fields)]
 #[serde(expecting = "a [background] table")]
 pub struct BackgroundDef {
-    /// `"constant"` (the default), `"sky"`, `"stars"` or `"envmap"`.
+    /// `"constant"` (the default), `"sky"`, `"stars"`, `"envmap"` or
+    /// `"sky_model"`.
     #[serde(rename = "type", default)]
     pub kind: BackgroundKind,
     /// Radiance of a constant background.
@@ -38,6 +39,16 @@ pub struct BackgroundDef {
     pub scale: Option<f64>,
     /// Envmap: a rotation of the map about the world's origin.
     pub rotate: Option<RotateDef>,
+    /// Sky model: the sun's elevation above the horizon, degrees.
+    pub sun_elevation_deg: Option<f64>,
+    /// Sky model: the sun's azimuth, degrees from +x towards +z.
+    pub sun_azimuth_deg: Option<f64>,
+    /// Sky model: the atmosphere's turbidity, 1 to 10.
+    pub turbidity: Option<f64>,
+    /// Sky model: the ground's albedo, 0 to 1.
+    pub ground_albedo: Option<f64>,
+    /// Sky model: the sun's angular radius, degrees.
+    pub sun_radius_deg: Option<f64>,
 }
 
 /// `sun = { ... }` of a sky: a disc of uniform radiance.
@@ -66,6 +77,8 @@ pub enum BackgroundKind {
     Stars,
     /// An equirectangular environment map.
     Envmap,
+    /// The Hošek–Wilkie spectral sky and sun.
+    SkyModel,
 }
 
 /// `[[lights]]`.

@@ -50,10 +50,12 @@
 //!   does the same about its own default disc).
 
 mod data;
+mod light;
 mod maps;
 #[cfg(test)]
 mod tests;
 
+pub use light::SkyLight;
 pub use maps::lat_long_direction;
 
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, N_WAVELENGTHS};
