@@ -155,6 +155,7 @@ class Scene:
     point_light: bool = False
     background: float = 0.05  # D65 scale; 0 = black
     whitted: bool = False
+    envmap: dict | None = None  # {"path", "scale"}: the background instead
 
 
 # Russian roulette from the fifth surface vertex on: Mitsuba's default,
@@ -164,6 +165,14 @@ CAMERA = dict(position=[0.0, 1.2, 4.5], look_at=[0.0, 0.6, 0.0], fov_deg=40.0)
 LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
 POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
 FLOOR = dict(even=0.7, odd=0.2, size=0.5, near=50.0, far=1.0e4, far_drop=1e-3)
+# The studio map (scenes/hdri/studio.hdr), in its own frame in both renderers:
+# the round lamp to the camera's right, the softbox behind it on the left
+STUDIO = dict(path=ROOT / "scenes/hdri/studio.hdr", scale=0.25)
+# The control: the studio map as grey (each texel its luminance, at least
+# 1e-6) with every row repeated 8 times, where Mitsuba's envmap and newton's
+# agree texel for texel (see the docstring); `grey_rows_map` writes it
+STUDIO_GREY = dict(path=OUT / "studio-grey-rows8.hdr", scale=0.25,
+                   source=STUDIO["path"], rows=8)
 
 
 def scenes(mesh_path: Path) -> list[Scene]:
@@ -186,6 +195,22 @@ def scenes(mesh_path: Path) -> list[Scene]:
         Scene(
             "mesh-1M", "path", 2, 2,
             mesh=dict(ply=mesh_path, scale=0.6, translate=[0.0, 0.63, 0.0]),
+        ),
+        # Under the environment map alone: a smooth copper mirror, which
+        # shows the map's orientation, and a diffuse and a rough copper sphere
+        Scene("envmap-copper", "path", 16, 16, spheres=[("copper", *sphere)],
+              sphere_light=False, background=0.0, envmap=STUDIO),
+        Scene(
+            "envmap-studio", "path", 16, 16,
+            spheres=[("grey", [-0.65, 0.55, 0.0], 0.55),
+                     ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
+            sphere_light=False, background=0.0, envmap=STUDIO,
+        ),
+        Scene(
+            "envmap-studio-grey", "path", 16, 16,
+            spheres=[("grey", [-0.65, 0.55, 0.0], 0.55),
+                     ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
+            sphere_light=False, background=0.0, envmap=STUDIO_GREY,
         ),
     ]
 
@@ -242,7 +267,8 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
         "[camera]", 'type = "perspective"', f"position = {c['position']}",
         f"look_at = {c['look_at']}", f"fov_deg = {c['fov_deg']}",
         "[background]",
-        f'spectrum = {{ type = "named", name = "D65", scale = {sc.background} }}',
+        *(envmap_toml(sc.envmap) if sc.envmap else
+          [f'spectrum = {{ type = "named", name = "D65", scale = {sc.background} }}']),
         "[materials.floor]", 'type = "diffuse"', f"reflectance = {FLOOR['even']}",
         f"checker = {{ reflectance = {FLOOR['odd']}, size = {FLOOR['size']} }}",
     ]
@@ -282,6 +308,33 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
             'shape = { type = "plane", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }',
             'material = "floor"']
     return "\n".join(out) + "\n"
+
+
+def grey_rows_map(spec: dict) -> None:
+    """Writes `spec`'s control map: the `source` picture's luminance as grey
+    texels (at least 1e-6, so that none is black), each row repeated `rows`
+    times, as a Radiance HDR file at `path`."""
+    import mitsuba as mi
+    import numpy as np
+
+    rgb = np.array(mi.Bitmap(str(spec["source"])), dtype=np.float32)[:, :, :3]
+    grey = np.maximum(rgb @ np.array([0.2126, 0.7152, 0.0722], dtype=np.float32), 1e-6)
+    grey = np.repeat(grey, spec["rows"], axis=0)
+    mi.Bitmap(np.repeat(grey[:, :, None], 3, axis=2)).write(str(spec["path"]))
+    # Mitsuba signs the file "#?RGBE", which newton's reader refuses; the
+    # format's own signature is "#?RADIANCE"
+    data = spec["path"].read_bytes()
+    spec["path"].write_bytes(data.replace(b"#?RGBE", b"#?RADIANCE", 1))
+
+
+def envmap_toml(envmap: dict) -> list[str]:
+    """newton's `[background]` keys for the map `envmap` ({"path", "scale"},
+    and "rotate": (axis, degrees) if it is turned)."""
+    out = ['type = "envmap"', f'path = "{envmap["path"]}"', f"scale = {envmap['scale']}"]
+    if "rotate" in envmap:
+        axis, angle_deg = envmap["rotate"]
+        out += [f"rotate = {{ axis = {list(axis)}, angle_deg = {angle_deg} }}"]
+    return out
 
 
 def newton_bin() -> Path:
@@ -361,6 +414,12 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int,
     }
     if sc.background > 0:
         d["sky"] = {"type": "constant", "radiance": d65(sc.background)}
+    if sc.envmap:
+        d["sky"] = {"type": "envmap", "filename": str(sc.envmap["path"]),
+                    "scale": sc.envmap["scale"]}
+        if "rotate" in sc.envmap:
+            axis, angle_deg = sc.envmap["rotate"]
+            d["sky"]["to_world"] = T().rotate(axis=axis, angle=angle_deg)
     if sc.sphere_light:
         d["lamp"] = {"type": "sphere", "center": LAMP["center"], "radius": LAMP["radius"],
                      "emitter": {"type": "area", "radiance": d65(LAMP["d65"])}}
@@ -565,6 +624,9 @@ def main() -> None:
     if args.scenes:
         wanted = args.scenes.split(",")
         todo = [s for s in todo if s.name in wanted]
+    for sc in todo:
+        if sc.envmap and "source" in sc.envmap and not sc.envmap["path"].exists():
+            grey_rows_map(sc.envmap)
 
     variants = ["llvm_ad_spectral", "scalar_spectral"]
     if args.height_correlated:
@@ -611,9 +673,10 @@ def main() -> None:
                 r["newton_rmse"], r["mitsuba_rmse"] = e_n, e_m
                 r["newton_time_to_target_s"] = r["newton_s"] * (e_n / target) ** 2
                 r["mitsuba_time_to_target_s"] = r["mitsuba_s"]
-                if sc.integrator == "path":
+                if sc.integrator == "path" and not sc.envmap:
                     # newton's default estimator, a shadow ray to every
-                    # emitter: more work per sample, less noise
+                    # emitter: more work per sample, less noise (under the
+                    # map alone, its one emitter, the same estimator)
                     exr = OUT / f"{sc.name}-newton-all.exr"
                     a_s = median([newton_render(sc, size, size, spp, 1 + i, exr, "all")[0]
                                   for i in range(args.runs)])
