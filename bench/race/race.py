@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The newton–Mitsuba 3 race: the same scenes rendered by both, side by side.
 
-    python3 bench/race/race.py            # everything (about half an hour on 2 cores)
+    python3 bench/race/race.py            # everything (about an hour on 2 cores)
     python3 bench/race/race.py --quick    # smaller images and fewer samples
     python3 bench/race/race.py --scenes glass-rough-05 --height-correlated
                                           # Mitsuba with newton's masking-shadowing
@@ -67,6 +67,46 @@ be said to make them the same:
   a 100 m square whose checkerboard `to_uv` scale makes the same 0.5 m
   squares in the same places, and a 20 km one 1 mm below it out to the
   horizon (its edge is 0.007° below it, less than a pixel); see `floor`.
+- The environment map ("envmap-copper", "envmap-studio"):
+  scenes/hdri/studio.hdr as newton's `[background] type = "envmap"` and
+  Mitsuba's `envmap` (`filename`, the same `scale`; newton's `rotate` as
+  its `to_world`, identity by default). Both read the RGBE file alike
+  (mantissa · 2^(e − 136), no half-unit offset: Mitsuba's Bitmap matches a
+  plain decoder bit for bit), both take a direction d to u = atan2(d_x,
+  −d_z)/2π, v = acos(d_y)/π, y up, and both make an RGB texel an
+  illuminant, the Jakob–Hanika sigmoid of rgb/(2 max) times 2 max times D65
+  of luminance 1: on uniform maps, camera rays only, they agree to 0.05 %
+  for grey, 0.3 % for a red (0.3, 0.05, 0.02) and within 1.5 % in the weak
+  channels of a saturated blue (0.02, 0.05, 0.4) (the two renderers'
+  sigmoid fits). The frame was checked with a smooth copper sphere under the
+  control map below (128×128, 256 spp, two seeds each): MAD / noise 1.10
+  (8×8 blocks 1.15) in the same frame, 1.05 (0.95) with both maps turned
+  90° about y, 1.10 (0.86) with both turned 30° about x; newton's turned by
+  2° alone gives 1.69 (1.43), newton's mirrored 6.94 (24.4).
+  They interpolate differently, in two ways (Mitsuba's
+  src/emitters/envmap.cpp, `eval_spectrum`). Mitsuba puts row j at
+  v = j/(h − 1), its first and last rows on the poles, newton at the
+  texel's centre, (j + ½)/h: Mitsuba's picture is stretched by h/(h − 1)
+  about the horizon, by up to half a row (0.35° here) at the poles. And in
+  its spectral variants Mitsuba interpolates the corners' sigmoid spectra
+  s and their amplitudes a = 2 max apart and multiplies the two,
+  (Σ w s)(Σ w a), where newton's radiance is bilinear, Σ w s a. They agree
+  where neighbours share a colour; next to a black texel (sigmoid 0)
+  Mitsuba's radiance falls quadratically, not linearly. The studio map has
+  553 black texels (convert_pmndrs.py sets DWAB's small negative values to
+  0), some beside its lamps, and colours change at the lamps' edges.
+  Modelled on the map in numpy (4·10⁶ uniform directions), the second
+  makes Mitsuba's mean radiance over the sphere 1.99 % lower and the
+  irradiance of an upward-facing surface 2.64 % lower, the first 0.18 %
+  and 0.47 % higher (with the black texels a 1e-6 grey the second is
+  0.50 % and 0.66 %); Mitsuba's renders of the map alone follow that model
+  (within 0.8 % in every eighth of the image, mostly 0.2 %). The race sees
+  it: newton's images are about 2 % brighter and the blocks disagree.
+  "envmap-studio-grey" is the control, the same scene under a map the
+  script writes from the studio map (`grey_rows_map`): grey texels, none
+  black, so that s is the same everywhere and the two interpolations are
+  one, and each row repeated 8 times, which shrinks the row offset
+  eightfold (to 0.06 of a row of the original). There the two agree.
 - Depth: both count path segments (`max_depth` 1 sees only emitters).
 - The path tracer: newton's `[render.path]` is set to Mitsuba's algorithm,
   one shadow ray per vertex to an emitter (the lamp or the sky) chosen
