@@ -310,3 +310,37 @@ fn bad_maps_are_refused_naming_the_file() {
         assert!(e.contains(key) && e.contains(why), "{keys}: {e}");
     }
 }
+
+#[test]
+fn photons_of_a_map_and_of_the_sky_carry_their_power() {
+    // A photon's power is the emitted power over the densities of its
+    // wavelength and ray, so their mean is the source's power, π R² ∫∫ L:
+    // for the sun map and for a hazy sky model (its sun and sky drawn
+    // apart, its wavelengths following a guide spectrum), within 1 % (the
+    // standard error of 400 000 photons' mean is about 0.3 % for the sky,
+    // whose photon powers vary most)
+    let dir = TestDir::new("envmap-photon-power");
+    let (map, _) = sun_and_light(&dir);
+    let sky = "[background]\ntype = \"sky_model\"\nsun_elevation_deg = 30\nturbidity = 5\n";
+    for lighting in [map.as_str(), sky] {
+        let text = scene_toml("whitted", lighting);
+        let scene = parse_scene(&text, "p.toml", &dir.0).unwrap_or_else(|e| panic!("{e}"));
+        let source = PhotonSource::new(&scene);
+        let n = 400_000;
+        let mut rng = rand_pcg::Pcg32::new(7, 11);
+        let mut sum = 0.0f64;
+        for _ in 0..n {
+            let mut u = || rand::Rng::gen::<f32>(&mut rng);
+            let (a, b, c, d, e, f) = (u(), u(), u(), u(), u(), u());
+            let launch = source.sample(&scene, a, b, glam::Vec2::new(c, d), glam::Vec2::new(e, f));
+            sum += launch.map_or(0.0, |l| l.power as f64);
+        }
+        let mean = sum / n as f64;
+        eprintln!("photon power {mean:.4e} against {:.4e}", source.power());
+        assert!(
+            (mean / source.power() - 1.0).abs() < 0.01,
+            "{lighting}: {mean} against {}",
+            source.power()
+        );
+    }
+}

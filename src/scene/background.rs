@@ -176,6 +176,18 @@ impl Background {
         }
     }
 
+    /// For a background that is a light of its own (an environment map, the
+    /// sky model), a spectrum that its photons' wavelengths may follow (any
+    /// that is positive where the background emits); `None` for the
+    /// classic backgrounds, which emit no photons.
+    pub fn photon_wavelengths(&self) -> Option<Spectrum> {
+        match self {
+            Background::EnvMap(map) => map.wavelength_guide(),
+            Background::SkyModel(sky) => sky.wavelength_guide(),
+            Background::Constant(_) | Background::Sky { .. } | Background::Stars(_) => None,
+        }
+    }
+
     /// A direction for next-event estimation towards the background, from
     /// `u` ∈ [0, 1)², and its solid-angle density (sr⁻¹,
     /// [`Background::direction_pdf`]): uniform over the sphere, except under

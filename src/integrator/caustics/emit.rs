@@ -1,13 +1,14 @@
 //! Where photons come from: a light chosen in proportion to its power, a
 //! wavelength from that light's spectrum, and a ray from
-//! [`Light::sample_emission`]; or an environment map, a light at infinity
-//! whose photons come from its importance-sampled directions (the classic
-//! backgrounds emit none: they light nothing in the ray tree).
+//! [`Light::sample_emission`]; or a background that is a light of its own
+//! (an environment map, the sky model), a light at infinity whose photons
+//! come from its importance-sampled directions (the classic backgrounds
+//! emit none: they light nothing in the ray tree).
 
 use super::super::media::{media_at, MediumStack};
 use crate::geometry::sampling::uniform_disc;
 use crate::geometry::Frame;
-use crate::scene::{Background, Emission, EnvMap, Light, Scene, SceneSphere};
+use crate::scene::{Background, Emission, Light, Scene, SceneSphere};
 use crate::spectrum::{SampledWavelengths, Spectrum, LAMBDA_MAX_NM, LAMBDA_MIN_NM};
 use glam::{Vec2, Vec3, Vec4};
 use std::f32::consts::PI;
@@ -67,8 +68,8 @@ impl WavelengthTable {
 enum Source {
     /// The light of this index in the scene.
     Light(u32),
-    /// The environment map.
-    EnvMap,
+    /// The background.
+    Background,
 }
 
 /// One light that emits photons.
@@ -144,14 +145,16 @@ impl PhotonSource {
                 media,
             });
         }
-        if let Background::EnvMap(map) = &scene.background {
+        if let Some(guide) = scene.background.photon_wavelengths() {
             // Φ = π R² ∫∫ L dω dλ, as for the light sampler (pbrt-v4 §12.5)
-            let p = std::f64::consts::PI * (sphere.radius as f64).powi(2) * map.radiant_integral();
-            if let (true, Some(guide)) = (p > 0.0 && p.is_finite(), map.wavelength_guide()) {
+            let p = std::f64::consts::PI
+                * (sphere.radius as f64).powi(2)
+                * scene.background.radiant_integral();
+            if p > 0.0 && p.is_finite() {
                 power += p;
                 cdf.push(power);
                 emitters.push(Emitter {
-                    source: Source::EnvMap,
+                    source: Source::Background,
                     wavelengths: WavelengthTable::new(&guide),
                     media: MediumStack::EMPTY,
                 });
@@ -206,10 +209,9 @@ impl PhotonSource {
                 let s = light.emission_spectrum()?.eval(lambda_nm);
                 (light.sample_emission(u_pos, u_dir, &self.scene)?, s)
             }
-            Source::EnvMap => match &scene.background {
-                Background::EnvMap(map) => from_envmap(map, lambda_nm, u_pos, u_dir, &self.scene)?,
-                _ => return None,
-            },
+            Source::Background => {
+                from_background(&scene.background, lambda_nm, u_pos, u_dir, &self.scene)?
+            }
         };
         let power = em.weight as f64 * s as f64 / (p_lambda as f64 * p_light);
         if !(power > 0.0 && power.is_finite()) {
@@ -226,18 +228,18 @@ impl PhotonSource {
     }
 }
 
-/// A photon of wavelength `lambda_nm` from the map: a direction ω towards
-/// it drawn by its importance sampling, a start on the disc of the scene's
+/// A photon of wavelength `lambda_nm` from the background: a direction ω
+/// towards it drawn by its importance sampling, a start on the disc of the scene's
 /// radius R facing it outside the scene (as a directional light's), the
 /// weight π R² / p(ω) and the radiance L(ω, λ).
-fn from_envmap(
-    map: &EnvMap,
+fn from_background(
+    background: &Background,
     lambda_nm: f32,
     u_pos: Vec2,
     u_dir: Vec2,
     scene: &SceneSphere,
 ) -> Option<(Emission, f32)> {
-    let (to_map, pdf) = map.sample(u_dir);
+    let (to_map, pdf) = background.sample_direction(u_dir);
     if pdf <= 0.0 {
         return None;
     }
@@ -245,7 +247,7 @@ fn from_envmap(
         lambda: Vec4::splat(lambda_nm),
         pdf: Vec4::ONE,
     };
-    let radiance = map.eval(to_map, &wl).0.x;
+    let radiance = background.eval(to_map, &wl).0.x;
     let d = uniform_disc(u_pos) * scene.radius;
     let frame = Frame::from_normal(to_map);
     let em = Emission {

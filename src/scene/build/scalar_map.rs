@@ -273,7 +273,6 @@ fn luminance([r, g, b]: &[Vec<f32>; 3]) -> Vec<f32> {
         .collect()
 }
 
-
 /// A PNG's channels as stored values over their maximum, decoded from sRGB
 /// (but its alpha) with `encoding = "srgb"`.
 fn read_png(file: &Path, encoding: Option<EncodingDef>) -> std::result::Result<Channels, String> {

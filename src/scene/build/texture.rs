@@ -206,8 +206,8 @@ pub(super) fn check_size(
 mod tests {
     use super::*;
     use crate::material::TexCoord;
-    use glam::Vec2;
     use crate::spectrum::SampledWavelengths;
+    use glam::Vec2;
     use glam::Vec4;
 
     /// A folder of its own under the system's temporary one.

@@ -12,8 +12,8 @@
 use super::SkyModel;
 use crate::scene::background::Disc;
 use crate::scene::latlong::LatLong;
-use crate::spectrum::{SampledSpectrum, SampledWavelengths};
-use glam::{Mat3, Vec2, Vec3};
+use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
+use glam::{DVec3, Mat3, Vec2, Vec3};
 
 /// The sampling grid's columns and rows.
 const GRID: (usize, usize) = (256, 128);
@@ -67,6 +67,22 @@ impl SkyLight {
     /// ∫∫ L(ω, λ) dω dλ over the sphere and 360–830 nm.
     pub fn radiant_integral(&self) -> f64 {
         self.radiant_integral
+    }
+
+    /// A spectrum that photons' wavelengths may follow: the radiance of the
+    /// sun's centre plus the zenith's, on a 1 nm grid over the model's
+    /// 320–720 nm (it gives no light beyond them), held at the bands' ends.
+    pub fn wavelength_guide(&self) -> Option<Spectrum> {
+        let (sun, up) = (self.model.sun_direction(), DVec3::Y);
+        let lambda: Vec<f32> = (320..=720).map(|l| l as f32).collect();
+        let values: Vec<f32> = lambda
+            .iter()
+            .map(|&l| {
+                let l = l as f64;
+                (self.model.sun_radiance(sun, l) + self.model.sky_radiance(up, l)) as f32
+            })
+            .collect();
+        Spectrum::tabulated(lambda, values).ok()
     }
 
     /// The radiance, sky and sun, arriving from `-dir` for a ray along the
@@ -140,7 +156,11 @@ mod tests {
         };
         let pdf = |w: Vec3| sky.pdf(frame.to_world(w)) as f64;
         let t = directions_chi2(300_000, draw, pdf);
-        assert!(off_edge.get() <= 30, "{} samples off their pdf", off_edge.get());
+        assert!(
+            off_edge.get() <= 30,
+            "{} samples off their pdf",
+            off_edge.get()
+        );
         assert!(t.stat < critical(t.dof), "χ² {:.1}, {} dof", t.stat, t.dof);
         assert!((t.mass - 1.0).abs() < 3e-3, "mass {}", t.mass);
     }
