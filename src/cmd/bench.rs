@@ -16,7 +16,8 @@ use newton::material::{
     Dielectric, FresnelModel, ImageTexture, Material, TrowbridgeReitz, UvTransform, Wrap,
 };
 use newton::optics::Ior;
-use newton::scene::{self, Scene};
+use newton::scene::sky_model::{SkyLight, SkyModel};
+use newton::scene::{self, Background, Emitters, Scene, SceneSphere};
 use newton::spectrum::rgb::RgbToSpectrumTable;
 use newton::spectrum::Spectrum;
 use newton::util::hash::mix64;
@@ -98,10 +99,11 @@ fn soap_bubble_variants(args: &BenchArgs) -> Result<(), Failure> {
 
 /// What an image texture costs: the default scene with its floor's
 /// checkerboard replaced by a 1024 × 1024 picture of random colours, one
-/// picture per 3 m, so that neighbouring lookups rarely share a cache line.
+/// picture per 3 m, so that neighbouring lookups rarely share a cache line;
+/// then the same floor lit by the world, the sky model, through the
+/// Whitted tree's shadow rays to the background.
 fn textured_floor(args: &BenchArgs) -> Result<(), Failure> {
     let (name, source) = scene::BENCH_SCENES[0];
-    let mut scene = parse(name, source)?;
     let size = 1024;
     let table = RgbToSpectrumTable::srgb();
     let rgb: Vec<[f32; 3]> = (0..size * size)
@@ -118,18 +120,32 @@ fn textured_floor(args: &BenchArgs) -> Result<(), Failure> {
     let texture = ImageTexture::rgb((size, size), &rgb, table, Wrap::Repeat, transform)
         .ok_or_else(|| Failure::runtime("the bench texture has no texels"))?;
     let texture = Arc::new(texture);
-    for m in &mut scene.materials {
-        if let Material::Diffuse(d) = m {
-            if d.checker.take().is_some() {
-                d.texture = Some(texture.clone());
+    let textured = || -> Result<Scene, Failure> {
+        let mut scene = parse(name, source)?;
+        for m in &mut scene.materials {
+            if let Material::Diffuse(d) = m {
+                if d.checker.take().is_some() {
+                    d.texture = Some(texture.clone());
+                }
             }
         }
-    }
+        Ok(scene)
+    };
     bench_scene(
         args,
         "default with a 1024² image texture on the floor",
-        scene,
-    )
+        textured()?,
+    )?;
+    // The same lit by the world: the Hošek–Wilkie sky, its sun 30° high,
+    // drawn by importance sampling from every diffuse hit of the tree
+    let model = SkyModel::new(30f64.to_radians(), 3.0, 0.3).map_err(Failure::runtime)?;
+    let sky = SkyLight::new(model).map_err(Failure::runtime)?;
+    let mut scene = textured()?;
+    scene.background = Background::SkyModel(Arc::new(sky));
+    scene.settings.whitted.env_samples = 4;
+    let sphere = SceneSphere::around(&scene.accel.bounds());
+    scene.emitters = Emitters::new(&scene.lights, &scene.background, &sphere);
+    bench_scene(args, "the textured floor lit by the sky model", scene)
 }
 
 /// What a rough surface costs against a smooth one: the path tracer's
