@@ -107,6 +107,29 @@ be said to make them the same:
   black, so that s is the same everywhere and the two interpolations are
   one, and each row repeated 8 times, which shrinks the row offset
   eightfold (to 0.06 of a row of the original). There the two agree.
+- The image texture ("textured-chart"): scenes/textures/colorchecker.png
+  on a diffuse 2 m card (`CARD`, `card`), alone in a D65 background of
+  radiance 1, so that each pixel of the card is the texture's reflectance
+  under D65; newton's `{ type = "image" }` against Mitsuba's `bitmap`
+  (`filter_type = "bilinear"`, `wrap_mode = "clamp"`). Both decode the PNG
+  from sRGB, read texel centres at (i + ½)/w, turn every texel into a
+  Jakob–Hanika sigmoid at load and blend the four texels' spectra
+  bilinearly. The card shows the chart's top-left 2 × 2 cells (80 × 80
+  texels), magnified (a texel is about 5 pixels of the race image, 2.6 of
+  the reference), so that newton's MIP lookup reads level 0 and is the same
+  bilinear lookup. newton's picture has its top at v = 1, Mitsuba's
+  bitmap reads it from the top at v = 0: the rectangle's `to_uv` flips v
+  (with the flip left out the card shows the chart's bottom-left cells,
+  white and blue where dark skin and orange belong). The two differ in the
+  upsampling tables: newton's texels use its 32³ table interpolated
+  trilinearly, Mitsuba's its 64³ one, and on this chart newton's round trip
+  is further from the picture: dark skin 1.3–1.6 % darker than its linear
+  sRGB, orange's blue 3.4 % (a numpy model of newton's table lookup gives
+  the render's patch colours to 10⁻⁴), Mitsuba's render 0.3–0.4 % and 1.7 %. In the
+  256×256, 1024-spp renders newton's dark skin is 1.0–1.4 % below
+  Mitsuba's and orange's blue 2.1 % (noise ±0.03 %); the other two patches
+  within 0.3 %, and the background within noise. The 8×8 blocks see it
+  (1.55 over the image: 2.36 on the card, 1.09 on the background).
 - Depth: both count path segments (`max_depth` 1 sees only emitters).
 - The path tracer: newton's `[render.path]` is set to Mitsuba's algorithm,
   one shadow ray per vertex to an emitter (the lamp or the sky) chosen
@@ -196,12 +219,33 @@ class Scene:
     background: float = 0.05  # D65 scale; 0 = black
     whitted: bool = False
     envmap: dict | None = None  # {"path", "scale"}: the background instead
+    card: dict | None = None  # {"half", "crop"}: the textured card (`CARD`)
+    camera: dict | None = None  # CAMERA unless said
+    floor: bool = True  # the checkerboard floor
+
+    @property
+    def one_emitter(self) -> bool:
+        """Lit by one emitter only, where newton's two light samplers are
+        the same estimator."""
+        return (self.sphere_light + self.point_light
+                + (self.background > 0 or self.envmap is not None)) == 1
 
 
 # Russian roulette from the fifth surface vertex on: Mitsuba's default,
 # set in both renderers
 RR_DEPTH = 5
 CAMERA = dict(position=[0.0, 1.2, 4.5], look_at=[0.0, 0.6, 0.0], fov_deg=40.0)
+# The textured card ("textured-chart"): a 2 m square at z = 0 facing +z, its
+# texture scenes/textures/colorchecker.png (240 × 160 texels, 6 × 4 cells of
+# 40) cropped to the top-left 2 × 2 cells (80 × 80 texels: dark skin, light
+# skin over orange, purplish blue), `crop` = (u0, v0, u1, v1) in newton's
+# (u, v), the picture's top at v = 1. Seen straight on from CARD_CAMERA, a
+# texel covers about 5 pixels of the 512-pixel race image (2.6 of the
+# 256-pixel reference, 1.3 of the --quick one's 128): magnified, so that
+# newton's MIP lookup reads level 0, bilinearly, as Mitsuba's bitmap does
+CARD = dict(path=ROOT / "scenes/textures/colorchecker.png", half=1.0,
+            crop=(0.0, 0.5, 1.0 / 3.0, 1.0))
+CARD_CAMERA = dict(position=[0.0, 0.0, 3.4], look_at=[0.0, 0.0, 0.0], fov_deg=40.0)
 LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
 POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
 FLOOR = dict(even=0.7, odd=0.2, size=0.5, near=50.0, far=1.0e4, far_drop=1e-3)
@@ -252,6 +296,11 @@ def scenes(mesh_path: Path) -> list[Scene]:
                      ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
             sphere_light=False, background=0.0, envmap=STUDIO_GREY,
         ),
+        # An image texture: the colour chart on a diffuse card, alone in a
+        # D65 background of radiance 1, so that every pixel of the card is
+        # the texture's reflectance under D65
+        Scene("textured-chart", "path", 16, 16, sphere_light=False, background=1.0,
+              card=CARD, camera=CARD_CAMERA, floor=False),
     ]
 
 
@@ -290,7 +339,7 @@ def metal_table(metal: str) -> tuple[list[float], list[float], list[float]]:
 
 def newton_toml(sc: Scene, width: int, height: int, spp: int,
                 light_sampler: str = "uniform") -> str:
-    c = CAMERA
+    c = sc.camera or CAMERA
     out = [
         f"# The race scene '{sc.name}' (bench/race/race.py writes it)",
         "[render]",
@@ -327,6 +376,9 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
             out += [f"[materials.{name}]", 'type = "conductor"', f'metal = "{metal}"']
             if alpha > 0:
                 out += [f"roughness = {alpha}"]
+    if sc.card:
+        out += ["[materials.chart]", 'type = "diffuse"',
+                f'reflectance = {{ type = "image", path = "{sc.card["path"]}", wrap = "clamp" }}']
     if sc.sphere_light:
         out += ["[[lights]]", 'type = "sphere"', f"center = {LAMP['center']}",
                 f"radius = {LAMP['radius']}",
@@ -344,9 +396,19 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
                 f"transform = {{ scale = [{m['scale']}, {m['scale']}, {m['scale']}], "
                 f"translate = {m['translate']} }}",
                 'material = "grey"']
-    out += ["[[objects]]",
-            'shape = { type = "plane", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }',
-            'material = "floor"']
+    if sc.card:
+        # The square's corners counter-clockwise from the bottom left, each
+        # with its corner of the crop
+        h, (u0, v0, u1, v1) = sc.card["half"], sc.card["crop"]
+        out += ["[[objects]]",
+                f'shape = {{ type = "mesh", positions = [[{-h}, {-h}, 0.0], [{h}, {-h}, 0.0], '
+                f'[{h}, {h}, 0.0], [{-h}, {h}, 0.0]], indices = [0, 1, 2, 0, 2, 3], '
+                f'uvs = [[{u0}, {v0}], [{u1}, {v0}], [{u1}, {v1}], [{u0}, {v1}]] }}',
+                'material = "chart"']
+    if sc.floor:
+        out += ["[[objects]]",
+                'shape = { type = "plane", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }',
+                'material = "floor"']
     return "\n".join(out) + "\n"
 
 
@@ -414,7 +476,7 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int,
     wrapped to use newton's masking-shadowing (`height_correlated_g`)."""
     T = mi.ScalarTransform4f
     rough = height_correlated_g if height_correlated else (lambda bsdf: bsdf)
-    c = CAMERA
+    c = sc.camera or CAMERA
     d65 = lambda s: {"type": "d65", "scale": s}  # noqa: E731
     uniform = lambda v: {"type": "uniform", "value": v}  # noqa: E731
     irregular = lambda wl, v: {  # noqa: E731
@@ -449,9 +511,12 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int,
                      "rfilter": {"type": "box"}, "pixel_format": "rgb"},
             "sampler": {"type": "independent", "sample_count": spp},
         },
-        "floor": floor(T, FLOOR["near"], 0.0, uniform),
-        "far-floor": floor(T, FLOOR["far"], -FLOOR["far_drop"], uniform),
     }
+    if sc.floor:
+        d["floor"] = floor(T, FLOOR["near"], 0.0, uniform)
+        d["far-floor"] = floor(T, FLOOR["far"], -FLOOR["far_drop"], uniform)
+    if sc.card:
+        d["card"] = card(T, sc.card)
     if sc.background > 0:
         d["sky"] = {"type": "constant", "radiance": d65(sc.background)}
     if sc.envmap:
@@ -497,6 +562,30 @@ def floor(T, half: float, y: float, uniform) -> dict:
             "type": "checkerboard", "color0": uniform(FLOOR["even"]),
             "color1": uniform(FLOOR["odd"]),
             "to_uv": T().scale([2 * half * 0.5 / FLOOR["size"]] * 2 + [1]),
+        }},
+    }
+
+
+def card(T, spec: dict) -> dict:
+    """The textured card `spec` (`CARD`) as a Mitsuba rectangle.
+
+    The rectangle is [−1, 1]² in its own (x, y), facing +z, with uv
+    ((x + 1)/2, (y + 1)/2): v = 1 at its top. Mitsuba's bitmap reads row
+    (v·h − ½) from the picture's top row, newton's ((1 − v′)·h − ½) (its
+    top at v′ = 1), so the bitmap's v is 1 − v′, and `to_uv` takes the
+    rectangle's uv to the crop (u0, v0, u1, v1) of newton's: u = u0 +
+    (u1 − u0)·u_r, v = (1 − v0) − (v1 − v0)·v_r. Both read texel centres at
+    (i + ½)/w, clamp at the edges and interpolate the four texels' spectra
+    bilinearly.
+    """
+    h, (u0, v0, u1, v1) = spec["half"], spec["crop"]
+    return {
+        "type": "rectangle",
+        "to_world": T().scale([h, h, 1.0]),
+        "bsdf": {"type": "diffuse", "reflectance": {
+            "type": "bitmap", "filename": str(spec["path"]), "filter_type": "bilinear",
+            "wrap_mode": "clamp",
+            "to_uv": T().translate([u0, 1.0 - v0, 0.0]).scale([u1 - u0, -(v1 - v0), 1.0]),
         }},
     }
 
@@ -713,10 +802,10 @@ def main() -> None:
                 r["newton_rmse"], r["mitsuba_rmse"] = e_n, e_m
                 r["newton_time_to_target_s"] = r["newton_s"] * (e_n / target) ** 2
                 r["mitsuba_time_to_target_s"] = r["mitsuba_s"]
-                if sc.integrator == "path" and not sc.envmap:
+                if sc.integrator == "path" and not sc.one_emitter:
                     # newton's default estimator, a shadow ray to every
-                    # emitter: more work per sample, less noise (under the
-                    # map alone, its one emitter, the same estimator)
+                    # emitter: more work per sample, less noise (under one
+                    # emitter alone, a map or the sky, the same estimator)
                     exr = OUT / f"{sc.name}-newton-all.exr"
                     a_s = median([newton_render(sc, size, size, spp, 1 + i, exr, "all")[0]
                                   for i in range(args.runs)])
