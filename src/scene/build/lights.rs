@@ -32,11 +32,10 @@ pub(super) fn background(b: &BackgroundDef, ctx: &Context, path: &KeyPath) -> Re
                 return Err(BuildError::new(
                     &path.key(key),
                     format!(
-                        "not a key of a {:?} background; valid: {}",
-                        b.kind,
+                        "not a key of a background of type \"{}\"; valid: {}",
+                        b.kind.name(),
                         allowed.join(", ")
-                    )
-                    .to_lowercase(),
+                    ),
                 ));
             }
         }

@@ -81,6 +81,19 @@ pub enum BackgroundKind {
     SkyModel,
 }
 
+impl BackgroundKind {
+    /// The name the scene file gives it.
+    pub fn name(self) -> &'static str {
+        match self {
+            BackgroundKind::Constant => "constant",
+            BackgroundKind::Sky => "sky",
+            BackgroundKind::Stars => "stars",
+            BackgroundKind::Envmap => "envmap",
+            BackgroundKind::SkyModel => "sky_model",
+        }
+    }
+}
+
 /// `[[lights]]`.
 #[derive(Debug, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
