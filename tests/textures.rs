@@ -21,9 +21,10 @@ fn srgb_decode(v: u8) -> f64 {
 fn a_chart_under_d65_renders_as_its_picture() {
     // The card's only light is the ambient D65 times the texture's
     // reflectance, so each patch's linear sRGB is that of its texel's
-    // Jakob–Hanika spectrum under D65: the texel's own colour, to within
-    // the upsampling table's interpolation and the noise of 9 pixels × 64
-    // samples of four wavelengths: measured at most 0.0024. Bound: 0.005 +
+    // Jakob–Hanika spectrum under D65: the texel's own colour (each of the
+    // chart's few colours is fitted exactly), to within the noise of 9
+    // pixels × 64 samples of four wavelengths: measured at most 0.0020
+    // (0.0024 when the table alone fitted them). Bound: 0.005 +
     // 1 % of the value, per channel; a picture read upside down, mirrored
     // or left sRGB-encoded misses by 0.1 or more
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");

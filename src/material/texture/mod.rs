@@ -5,9 +5,15 @@
 //!
 //! - **RGB** pictures (PNG, RGB OpenEXR): every texel's linear sRGB colour
 //!   is turned into a reflectance spectrum once, when the scene is built
-//!   (Jakob & Hanika 2019's sigmoid polynomial, from the table newton
-//!   ships, `spectrum::rgb`), three coefficients of 4 bytes per texel.
-//!   Values above 1 are held at 1 (a reflectance).
+//!   (Jakob & Hanika 2019's sigmoid polynomial), three coefficients of 4
+//!   bytes per texel. A level of the pyramid with at most
+//!   [`REFINED_COLOURS`] distinct colours (a chart, a logo, most 8-bit
+//!   artwork) fits each colour as the scene's constant colours are
+//!   (`spectrum::rgb::srgb_reflectance_sigmoid`: the table's coefficients
+//!   refined until the spectrum's colour under D65 is the texel's to 1e-5);
+//!   a level with more reads the table alone, whose trilinear
+//!   interpolation can be 2 % off in a dark or saturated channel. Values
+//!   above 1 are held at 1 (a reflectance).
 //! - **Spectral** pictures (an OpenEXR with the reflectance channels
 //!   `T.<λ>` of Fichet et al. 2021): every texel keeps the file's own
 //!   spectrum, linear between its wavelengths (`spectral.rs`), so a
@@ -43,9 +49,10 @@ use mip::{level_for, pyramid, trilinear, Level};
 use spectral::SpectralTexels;
 
 use super::checker::{pick, Checker};
-use crate::spectrum::rgb::{RgbSigmoid, RgbToSpectrumTable};
+use crate::spectrum::rgb::{srgb_reflectance_sigmoid, RgbSigmoid, RgbToSpectrumTable};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use glam::{Vec2, Vec3};
+use std::collections::HashMap;
 use std::sync::Arc;
 use thiserror::Error;
 
@@ -215,10 +222,36 @@ pub struct ImageTexture {
     pub transform: UvTransform,
 }
 
+/// The most distinct colours a pyramid level may have for each to be fitted
+/// exactly (about 8 µs each: half a second at the limit).
+pub const REFINED_COLOURS: usize = 1 << 16;
+
+/// The sigmoid spectra of `colours` (in [0, 1]³): refined fits if there are
+/// at most [`REFINED_COLOURS`] distinct ones, else `table`'s lookups.
+fn fit_colours(
+    colours: impl Iterator<Item = [f32; 3]> + Clone,
+    table: &RgbToSpectrumTable,
+) -> Vec<RgbSigmoid> {
+    let mut distinct: HashMap<[u32; 3], RgbSigmoid> = HashMap::new();
+    for c in colours.clone() {
+        distinct
+            .entry(c.map(f32::to_bits))
+            .or_insert_with(|| RgbSigmoid::constant(0.0));
+        if distinct.len() > REFINED_COLOURS {
+            return colours.map(|c| table.lookup(c)).collect();
+        }
+    }
+    for (bits, fit) in distinct.iter_mut() {
+        *fit = srgb_reflectance_sigmoid(bits.map(f32::from_bits));
+    }
+    colours.map(|c| distinct[&c.map(f32::to_bits)]).collect()
+}
+
 impl ImageTexture {
     /// A texture of `width` × `height` linear sRGB colours, row-major from
-    /// the top, each held to [0, 1] (a NaN to 0) and fitted by `table`, at
-    /// every level of its pyramid; `None` if the sizes do not match or one
+    /// the top, each held to [0, 1] (a NaN to 0) and fitted at every level
+    /// of its pyramid (exactly, or by `table` where a level has more than
+    /// [`REFINED_COLOURS`] colours); `None` if the sizes do not match or one
     /// is 0.
     pub fn rgb(
         (width, height): (usize, usize),
@@ -237,9 +270,8 @@ impl ImageTexture {
         let planes = [channel(0), channel(1), channel(2)];
         let planes: Vec<&[f32]> = planes.iter().map(Vec::as_slice).collect();
         let fit = |_: usize, _: usize, p: &[&[f32]]| -> Result<Vec<RgbSigmoid>, ()> {
-            Ok((0..p[0].len())
-                .map(|k| table.lookup([p[0][k], p[1][k], p[2][k]]))
-                .collect())
+            let colours = (0..p[0].len()).map(|k| [p[0][k], p[1][k], p[2][k]]);
+            Ok(fit_colours(colours, table))
         };
         let levels = pyramid((width, height), &planes, wrap, fit).ok()?;
         Some(Self {

@@ -196,3 +196,64 @@ fn uv_derivatives_solve_the_footprint() {
     let tex = TexCoord::from_footprint(Vec2::ZERO, parallel, Vec3::X, Vec3::Y);
     assert_eq!((tex.duv_dx, tex.duv_dy), (Vec2::ZERO, Vec2::ZERO));
 }
+
+/// The linear sRGB, under D65 (Y = 1), of the reflectance `s`.
+fn colour_under_d65(s: &RgbSigmoid) -> glam::DVec3 {
+    let d65 = Spectrum::named_illuminant("D65").unwrap();
+    let xyz = crate::spectrum::xyz_of(
+        |l| s.eval(l) as f64 * d65.eval(l) as f64,
+        crate::spectrum::Observer::Cie1931,
+    );
+    crate::spectrum::color::xyz_to_linear_srgb(xyz)
+}
+
+#[test]
+fn a_picture_of_few_colours_fits_each_exactly() {
+    // The ColorChecker's dark skin, orange and purplish blue (linear sRGB
+    // of the 8-bit values 115,82,68 / 214,126,44 / 94,60,108): refined,
+    // each texel's spectrum has its colour under D65 to 1e-4 (the fit's
+    // goal is 1e-5 in ΔE; the 1 nm integration adds the rest), where the
+    // table alone gives the orange's blue 0.02452 for 0.02519, 2.7 % low
+    // (the race's textured-chart measured the same against Mitsuba); a
+    // picture of more than REFINED_COLOURS colours reads the table alone
+    let decode = |v: f64| crate::spectrum::color::srgb_decode(v / 255.0) as f32;
+    let colours: Vec<[f32; 3]> = [
+        [115.0, 82.0, 68.0],
+        [214.0, 126.0, 44.0],
+        [94.0, 60.0, 108.0],
+    ]
+    .iter()
+    .map(|c: &[f64; 3]| c.map(decode))
+    .collect();
+    let table = RgbToSpectrumTable::srgb();
+    let fits = fit_colours(colours.iter().copied(), table);
+    for (c, fit) in colours.iter().zip(&fits) {
+        let want = glam::DVec3::new(c[0] as f64, c[1] as f64, c[2] as f64);
+        let got = colour_under_d65(fit);
+        assert!(
+            (got - want).abs().max_element() < 1e-4,
+            "{got} against {want}"
+        );
+    }
+    let orange = glam::DVec3::new(
+        colours[1][0] as f64,
+        colours[1][1] as f64,
+        colours[1][2] as f64,
+    );
+    let table_only = colour_under_d65(&table.lookup(colours[1]));
+    assert!(
+        ((table_only - orange).z / orange.z).abs() > 0.01,
+        "{table_only} against {orange}"
+    );
+    let many: Vec<[f32; 3]> = (0..=REFINED_COLOURS)
+        .map(|i| {
+            [
+                (i % 256) as f32 / 255.0,
+                (i / 256 % 256) as f32 / 255.0,
+                0.5 + (i >> 16) as f32 / 4.0,
+            ]
+        })
+        .collect();
+    let fits = fit_colours(many.iter().copied(), table);
+    assert_eq!(fits[1000], table.lookup(many[1000]));
+}
