@@ -344,3 +344,70 @@ fn photons_of_a_map_and_of_the_sky_carry_their_power() {
         );
     }
 }
+
+/// The mean Y of the central 8 × 8 pixels of a 32 × 32 render of a unit
+/// sphere of `material` at 4 m, under `background` (TOML), by the ray tree.
+fn furnace_centre(material: &str, background: &str, whitted: &str, dir: &TestDir) -> f64 {
+    let text = format!(
+        r#"
+[render]
+width = 32
+height = 32
+spp = 256
+integrator = "whitted"
+max_depth = 4
+[render.whitted]
+min_throughput = 0.0
+{whitted}
+[camera]
+type = "perspective"
+position = [0, 0, 4]
+look_at = [0, 0, 0]
+fov_deg = 35
+{background}
+[materials.m]
+{material}
+[[objects]]
+shape = {{ type = "sphere", center = [0, 0, 0], radius = 1 }}
+material = "m"
+"#
+    );
+    let scene = parse_scene(&text, "f.toml", &dir.0).unwrap_or_else(|e| panic!("{e}"));
+    let xyz = common::render_xyz(&scene);
+    (12..20)
+        .flat_map(|y| (12..20).map(move |x| (x, y)))
+        .map(|(x, y)| xyz[y * 32 + x].y)
+        .sum::<f64>()
+        / 64.0
+}
+
+#[test]
+fn the_ray_tree_is_lit_by_a_map_through_its_shadow_rays_and_weighs_them_against_glossy_rays() {
+    // A convex sphere in a furnace of radiance 0.5 D65 (Y = 0.5) sees only
+    // the background. Diffuse, ρ = 0.6: the shadow rays to the map give
+    // ρ L = 0.3 exactly in the mean (the classic background lights nothing
+    // in the tree). Rough copper: with the map, its shadow rays and its
+    // distribution rays weighed by the power heuristic give what the
+    // distribution rays alone give under the constant background, and what
+    // they give alone with `env_samples = 0`; a weight counted twice or
+    // dropped is off by tens of per cent. Bound 1.5 %: 64 pixels × 256
+    // samples, a standard error near 0.3 %
+    let dir = TestDir::new("envmap-whitted-furnace");
+    exr::prelude::write_rgb_file(dir.0.join("half.exr"), 8, 4, |_, _| (0.5f32, 0.5, 0.5)).unwrap();
+    let map = "[background]\ntype = \"envmap\"\npath = \"half.exr\"\n";
+    let constant = "[background]\nspectrum = { type = \"named\", name = \"D65\", scale = 0.5 }\n";
+    let diffuse = "type = \"diffuse\"\nreflectance = 0.6\n";
+    let y = furnace_centre(diffuse, map, "", &dir);
+    assert!((y / 0.3 - 1.0).abs() < 0.015, "diffuse under the map: {y}");
+    let copper = "type = \"conductor\"\nmetal = \"Cu\"\nroughness = 0.3\n";
+    let reference = furnace_centre(copper, constant, "", &dir);
+    let mis = furnace_centre(copper, map, "", &dir);
+    let alone = furnace_centre(copper, map, "env_samples = 0", &dir);
+    eprintln!("copper: constant {reference:.5}, map with MIS {mis:.5}, map without shadow rays {alone:.5}");
+    for (what, y) in [("with MIS", mis), ("distribution rays alone", alone)] {
+        assert!(
+            (y / reference - 1.0).abs() < 0.015,
+            "{what}: {y} against {reference}"
+        );
+    }
+}
