@@ -108,28 +108,6 @@ fn a_rough_metal_in_a_furnace_reflects_its_albedo_in_both_integrators() {
     }
 }
 
-/// The mean Y over the pixels whose ray meets the furnace's unit sphere
-/// with room to spare (the camera at 4 m on +z).
-fn on_sphere(scene: &Scene) -> f64 {
-    let xyz = common::render_xyz(scene);
-    let (w, h) = (scene.settings.width, scene.settings.height);
-    let (mut sum, mut n) = (0.0, 0);
-    for y in 0..h {
-        for x in 0..w {
-            let r = scene
-                .camera
-                .generate_ray(x as f32 + 0.5, y as f32 + 0.5, w, h);
-            let b = r.origin.dot(r.dir);
-            if b * b - (r.origin.length_squared() - 1.0) > 0.1 {
-                sum += xyz[(y * w + x) as usize].y;
-                n += 1;
-            }
-        }
-    }
-    assert!(n > 100, "{n} pixels on the sphere");
-    sum / n as f64
-}
-
 #[test]
 fn rough_dispersive_glass_keeps_its_energy_in_both_integrators() {
     // Lossless N-BK7 (Sellmeier, its index differs between the ray's
@@ -197,7 +175,7 @@ fn furnace_sphere(integrator: &str, material: &str, background: f64, max_depth: 
         material = "m"
         "#
     );
-    on_sphere(&common::scene(&toml))
+    common::mean_y_on_unit_sphere(&common::scene(&toml))
 }
 
 #[test]

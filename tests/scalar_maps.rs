@@ -356,27 +356,6 @@ fn a_map_of_one_value_renders_as_that_value() {
     }
 }
 
-/// The mean Y of the pixels that see the unit sphere.
-fn on_sphere(scene: &newton::scene::Scene) -> f64 {
-    let xyz = common::render_xyz(scene);
-    let (w, h) = (scene.settings.width, scene.settings.height);
-    let (mut sum, mut n) = (0.0, 0);
-    for y in 0..h {
-        for x in 0..w {
-            let r = scene
-                .camera
-                .generate_ray(x as f32 + 0.5, y as f32 + 0.5, w, h);
-            let b = r.origin.dot(r.dir);
-            if b * b - (r.origin.length_squared() - 1.0) > 0.1 {
-                sum += xyz[(y * w + x) as usize].y;
-                n += 1;
-            }
-        }
-    }
-    assert!(n > 100, "{n} pixels on the sphere");
-    sum / n as f64
-}
-
 #[test]
 fn a_roughness_map_keeps_a_compensated_furnaces_light() {
     // A white metal (η = 0.01, k = 1000: R > 0.9999) whose α runs from 0 to
@@ -392,9 +371,9 @@ fn a_roughness_map_keeps_a_compensated_furnaces_light() {
              roughness = {{ type = \"image\", path = \"{png}\" }}"
         )
     };
-    let y = on_sphere(&sphere_scene(&metal(true), 128));
+    let y = common::mean_y_on_unit_sphere(&sphere_scene(&metal(true), 128));
     assert!((y - 1.0).abs() < 0.015, "compensated: {y}");
-    let lossy = on_sphere(&sphere_scene(&metal(false), 128));
+    let lossy = common::mean_y_on_unit_sphere(&sphere_scene(&metal(false), 128));
     eprintln!("white furnace, α map 0 to 1: {y} compensated, {lossy} not");
     assert!(lossy < 0.97, "uncompensated: {lossy}");
 }

@@ -81,12 +81,7 @@ fn rendered_patches(illuminant: &str) -> Vec<DVec3> {
             let y = 1.0 - 2.0 * (10.0 * row as f64 + 5.0) / 20.0;
             let (px, py) = (w as f64 / 2.0 + f * x / 4.0, h as f64 / 2.0 - f * y / 4.0);
             let (px, py) = (px as usize, py as usize);
-            let mut mean = DVec3::ZERO;
-            for dy in 0..3 {
-                for dx in 0..3 {
-                    mean += rgb[(py + dy - 1) * w + px + dx - 1] / 9.0;
-                }
-            }
+            let mean = common::mean_3x3(&rgb, w, (px, py));
             patches.push(mean);
         }
     }

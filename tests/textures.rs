@@ -55,12 +55,7 @@ fn a_chart_under_d65_renders_as_its_picture() {
             let y = 1.0 - 2.0 * (40.0 * row as f64 + 20.0) / 160.0;
             let (px, py) = (w as f64 / 2.0 + f * x / 4.0, h as f64 / 2.0 - f * y / 4.0);
             let (px, py) = (px as usize, py as usize);
-            let mut mean = DVec3::ZERO;
-            for dy in 0..3 {
-                for dx in 0..3 {
-                    mean += rgb[(py + dy - 1) * w + px + dx - 1] / 9.0;
-                }
-            }
+            let mean = common::mean_3x3(&rgb, w, (px, py));
             let off = (mean - expected).abs();
             let bound = DVec3::splat(0.005) + 0.01 * expected;
             assert!(

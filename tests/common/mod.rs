@@ -72,6 +72,40 @@ pub fn assert_mean(pixels: &[DVec3], expected: DVec3, what: &str) {
     }
 }
 
+/// The mean Y of the pixels whose ray meets the unit sphere at the origin
+/// with room to spare (for the furnace scenes with the camera at 4 m on +z).
+pub fn mean_y_on_unit_sphere(scene: &Scene) -> f64 {
+    let xyz = render_xyz(scene);
+    let (w, h) = (scene.settings.width, scene.settings.height);
+    let (mut sum, mut n) = (0.0, 0);
+    for y in 0..h {
+        for x in 0..w {
+            let r = scene
+                .camera
+                .generate_ray(x as f32 + 0.5, y as f32 + 0.5, w, h);
+            let b = r.origin.dot(r.dir);
+            if b * b - (r.origin.length_squared() - 1.0) > 0.1 {
+                sum += xyz[(y * w + x) as usize].y;
+                n += 1;
+            }
+        }
+    }
+    assert!(n > 100, "{n} pixels on the sphere");
+    sum / n as f64
+}
+
+/// The mean of the 3 × 3 pixels of `rgb` (rows of `w`) centred on pixel
+/// (`px`, `py`).
+pub fn mean_3x3(rgb: &[DVec3], w: usize, (px, py): (usize, usize)) -> DVec3 {
+    let mut mean = DVec3::ZERO;
+    for dy in 0..3 {
+        for dx in 0..3 {
+            mean += rgb[(py + dy - 1) * w + px + dx - 1] / 9.0;
+        }
+    }
+    mean
+}
+
 /// D65 (Y = 1).
 pub fn d65() -> Spectrum {
     Spectrum::named_illuminant("D65").unwrap()
