@@ -377,3 +377,89 @@ fn a_roughness_map_keeps_a_compensated_furnaces_light() {
     eprintln!("white furnace, α map 0 to 1: {y} compensated, {lossy} not");
     assert!(lossy < 0.97, "uncompensated: {lossy}");
 }
+
+/// A diffuse material with the map keys `maps` on line 14.
+fn mapped(maps: &str) -> String {
+    format!("type = \"diffuse\"\n{maps}")
+}
+
+#[test]
+fn a_normal_map_names_its_missing_or_colourless_image() {
+    let dir = folder(
+        "normal-missing",
+        &mapped("normal_map = { path = \"gone.png\" }"),
+    );
+    scene_error(
+        &render(&dir),
+        "14:23",
+        "materials.m.normal_map.path",
+        &["gone.png: no such image file"],
+    );
+    let dir = folder(
+        "normal-grey",
+        &mapped("normal_map = { path = \"grey.png\" }"),
+    );
+    scene_error(
+        &render(&dir),
+        "14:23",
+        "materials.m.normal_map.path",
+        &["grey.png: a normal map needs red, green and blue channels (x, y, z)"],
+    );
+    let dir = folder(
+        "normal-key",
+        &mapped("normal_map = { path = \"rgb.exr\", strength = 2 }"),
+    );
+    scene_error(
+        &render(&dir),
+        "14:34",
+        "materials.m.normal_map.strength",
+        &["unknown key `strength`, expected one of `path`, `uv_scale`"],
+    );
+}
+
+#[test]
+fn a_bump_map_needs_a_positive_height() {
+    let dir = folder(
+        "bump-no-height",
+        &mapped("bump_map = { path = \"grey.png\" }"),
+    );
+    scene_error(
+        &render(&dir),
+        "14:12",
+        "materials.m.bump_map",
+        &["missing key `height_m`"],
+    );
+    let dir = folder(
+        "bump-zero",
+        &mapped("bump_map = { path = \"grey.png\", height_m = 0 }"),
+    );
+    scene_error(
+        &render(&dir),
+        "14:44",
+        "materials.m.bump_map.height_m",
+        &["must be a height > 0 m (what white stands for), got 0"],
+    );
+}
+
+#[test]
+fn a_material_takes_one_map_and_only_on_the_outside() {
+    let both = "normal_map = { path = \"rgb.exr\" }\n\
+                bump_map = { path = \"grey.png\", height_m = 0.01 }";
+    let dir = folder("maps-both", &mapped(both));
+    scene_error(
+        &render(&dir),
+        "15:12",
+        "materials.m.bump_map",
+        &["a material takes a normal_map or a bump_map, not both"],
+    );
+    let nested = "type = \"coated\"\n\
+                  base = { type = \"conductor\", metal = \"Ti\", normal_map = { path = \"rgb.exr\" } }\n\
+                  layers = [{ ior = 2.0, thickness = 100 }]";
+    let dir = folder("maps-nested", nested);
+    scene_error(
+        &render(&dir),
+        "14:57",
+        "materials.m.base.normal_map",
+        &["a material inside another takes no normal or bump map: give it to the outer material"],
+    );
+}

@@ -25,6 +25,7 @@
 use super::media::{crossing, medium_sigma_a, Crossing};
 use super::media::{Medium, MediumStack};
 use crate::geometry::{offset_origin, Frame, Hit, Ray, Transform};
+use crate::material::{adapt_to_view, NormalMap};
 use crate::material::{BsdfFlags, Interface, Material, Shading, Split, TexCoord};
 use crate::optics::{beer_transmittance, refract};
 use crate::scene::Scene;
@@ -87,6 +88,16 @@ pub fn facing(hit: &Hit, wo: Vec3) -> (bool, Vec3, Vec3) {
     (entering, n_geom, n)
 }
 
+/// The shading normal at `hit` tilted by `map`, on the side of `wo` (the
+/// side `entering` says), adapted to the view so that `wo` is above it and
+/// its mirror direction above the surface (`material::normal_map`).
+#[inline(never)]
+fn mapped_normal(map: &NormalMap, hit: &Hit, entering: bool, n_geom: Vec3, wo: Vec3) -> Vec3 {
+    let front = map.normal(hit.n_shading, hit.dpdu, hit.dpduv, hit.uv);
+    let n = if entering { front } else { -front };
+    adapt_to_view(n, n_geom, wo)
+}
+
 /// The surface coordinates at `hit` with the footprint of a camera pixel
 /// there: the camera's estimate for every ray (`Camera::dp_dxy`), narrowed
 /// by max(1/8, 1/√spp) since the pixel's samples already spread over it
@@ -118,6 +129,10 @@ impl<'s> SurfaceInteraction<'s> {
         // Turn the normals to the side the ray arrived from
         let wo = -ray.dir;
         let (entering, n_geom, n) = facing(hit, wo);
+        let n = match &scene.normal_maps[material as usize] {
+            None => n,
+            Some(map) => mapped_normal(map, hit, entering, n_geom, wo),
+        };
         // The medium the ray crossed, and the one behind the surface (a
         // surface without a medium behind it is a thin sheet)
         let interface = mat.has_medium();
@@ -277,6 +292,17 @@ impl SurfaceInteraction<'_> {
     #[inline]
     pub fn lit_from(&self, wi: Vec3) -> bool {
         wi.dot(self.n_geom) > 0.0 || self.transmits_from(wi)
+    }
+
+    /// True if a direction `wi` sampled from the material's lobes may be
+    /// followed: if the shading and the geometric normal put it on the same
+    /// side of the surface. A reflection that would pass below an opaque
+    /// surface, or a transmission that would stay above it, is light the
+    /// tilted shading normal invents; it is dropped, not leaked
+    /// (`material::normal_map`).
+    #[inline]
+    pub fn keeps(&self, wi: Vec3) -> bool {
+        (wi.dot(self.n) > 0.0) == (wi.dot(self.n_geom) > 0.0)
     }
 
     /// True if `wi` lies below the surface (by the geometric and the

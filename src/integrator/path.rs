@@ -161,6 +161,9 @@ pub fn path_radiance(
             else {
                 break;
             };
+            if !si.keeps(s.wi) {
+                break;
+            }
             let p = s.pdf * lobe_share;
             beta *= s.f * (s.wi.dot(si.n).abs() / p);
             lobe_pdf = Some(p);

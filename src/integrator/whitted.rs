@@ -583,6 +583,9 @@ fn distribution_rays(
         else {
             continue;
         };
+        if !si.keeps(s.wi) {
+            continue;
+        }
         let weight = s.weight(si.n) * scale;
         let child = Branch {
             ray: si.spawn(s.wi),

@@ -72,18 +72,50 @@ impl ScalarTexture {
     /// The value at the shape's `uv`, bilinear between texel centres.
     #[inline]
     pub fn sample(&self, uv: Vec2) -> f32 {
+        let ([t00, t10, t01, t11], f) = self.corners(uv);
+        let top = lerp(t00, t10, f.x);
+        let bottom = lerp(t01, t11, f.x);
+        lerp(top, bottom, f.y)
+    }
+
+    /// The value at `uv` and its gradient (∂/∂u, ∂/∂v, per unit of the
+    /// shape's u and v): the derivatives of the bilinear interpolation
+    /// itself, constant along each texel's rows and columns, through the
+    /// texture's transform (x = u′W − ½ across, y = (1 − v′)H − ½ down).
+    /// What a bump map's slope is (Mitsuba 3's `eval_1_grad` of a bilinear
+    /// bitmap is the same).
+    #[inline]
+    pub fn sample_with_gradient(&self, uv: Vec2) -> (f32, Vec2) {
+        let ([t00, t10, t01, t11], f) = self.corners(uv);
+        let value = lerp(lerp(t00, t10, f.x), lerp(t01, t11, f.x), f.y);
+        // ∂/∂x and ∂/∂y in texels, x across and y down
+        let d_dx = lerp(t10 - t00, t11 - t01, f.y);
+        let d_dy = lerp(t01 - t00, t11 - t10, f.x);
+        let along = |duv: Vec2| {
+            let dst = self.transform.apply_vector(duv);
+            d_dx * dst.x * self.width as f32 - d_dy * dst.y * self.height as f32
+        };
+        (value, Vec2::new(along(Vec2::X), along(Vec2::Y)))
+    }
+
+    /// The four texels around `uv` (top left, top right, bottom left,
+    /// bottom right) and the point's fractions between them across and down.
+    #[inline]
+    fn corners(&self, uv: Vec2) -> ([f32; 4], Vec2) {
         let st = self.transform.apply(uv);
         // Texel centres at (i + ½)/W across and (j + ½)/H down from the top
         let x = st.x * self.width as f32 - 0.5;
         let y = (1.0 - st.y) * self.height as f32 - 0.5;
         let (x0, y0) = (x.floor(), y.floor());
-        let (fx, fy) = (x - x0, y - y0);
         let (i0, j0) = (x0 as i64, y0 as i64);
         let (i1, j1) = (i0.saturating_add(1), j0.saturating_add(1));
-        let lerp = |a: f32, b: f32, f: f32| a + (b - a) * f;
-        let top = lerp(self.texel(i0, j0), self.texel(i1, j0), fx);
-        let bottom = lerp(self.texel(i0, j1), self.texel(i1, j1), fx);
-        lerp(top, bottom, fy)
+        let texels = [
+            self.texel(i0, j0),
+            self.texel(i1, j0),
+            self.texel(i0, j1),
+            self.texel(i1, j1),
+        ];
+        (texels, Vec2::new(x - x0, y - y0))
     }
 
     /// Texel (i, j), wrapped or clamped.
@@ -95,6 +127,12 @@ impl ScalarTexture {
         };
         self.texels[index(j, self.height) * self.width + index(i, self.width)]
     }
+}
+
+/// t₀ + (t₁ − t₀)·f: exactly t₀ where t₁ = t₀.
+#[inline]
+fn lerp(t0: f32, t1: f32, f: f32) -> f32 {
+    t0 + (t1 - t0) * f
 }
 
 /// A rough surface's GGX roughness: one distribution everywhere, or an
@@ -201,6 +239,37 @@ mod tests {
         assert!(ScalarTexture::new(3, 1, vec![0.5, f32::NAN, 0.1], Wrap::Clamp, id).is_none());
         let m = map(3, 1, vec![0.5, -2.0, 7.0], Wrap::Clamp);
         assert_eq!(m.range(), (-2.0, 7.0));
+    }
+
+    #[test]
+    fn the_gradient_is_the_slope_of_the_interpolation_through_the_transform() {
+        // Central differences of `sample` over 1e-4 (inside one texel, where
+        // the bilinear value is smooth) against the analytic gradient, with
+        // a scale, a rotation and an offset; f32 differences of values ~1
+        // over 2e-4 are good to ~1e-3 relative
+        let transform = UvTransform {
+            scale: Vec2::new(2.0, 0.5),
+            rotate_rad: 0.6,
+            offset: Vec2::new(0.1, -0.3),
+        };
+        let texels = vec![0.1, 0.7, 0.3, 0.9, 0.2, 0.5, 0.8, 0.4, 0.6];
+        let m = ScalarTexture::new(3, 3, texels, Wrap::Repeat, transform).unwrap();
+        for uv in [
+            Vec2::new(0.13, 0.41),
+            Vec2::new(0.77, 0.05),
+            Vec2::new(0.4, 0.9),
+        ] {
+            let (value, grad) = m.sample_with_gradient(uv);
+            assert_eq!(value, m.sample(uv));
+            let h = 1e-4;
+            let du = (m.sample(uv + Vec2::X * h) - m.sample(uv - Vec2::X * h)) / (2.0 * h);
+            let dv = (m.sample(uv + Vec2::Y * h) - m.sample(uv - Vec2::Y * h)) / (2.0 * h);
+            let tol = 2e-3 * grad.length().max(1.0);
+            assert!(
+                (grad - Vec2::new(du, dv)).length() < tol,
+                "{uv}: {grad} vs {du}, {dv}"
+            );
+        }
     }
 
     #[test]

@@ -29,6 +29,7 @@ mod black_hole;
 mod envmap;
 mod lights;
 mod material;
+mod normal_map;
 mod numbers;
 mod scalar_map;
 mod shapes;
@@ -71,12 +72,14 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
 
     // Materials, in name order; objects refer to them by index.
     let mut materials = Vec::with_capacity(file.materials.len());
+    let mut normal_maps = Vec::with_capacity(file.materials.len());
     let mut material_index = BTreeMap::new();
     let mut warnings = Vec::new();
     for (name, def) in &file.materials {
         let path = root.key("materials").key(name);
         material_index.insert(name.as_str(), materials.len() as u32);
         let m = material(def, ctx, &path)?;
+        normal_maps.push(normal_map::normal_map(def, ctx, &path)?);
         // Every index the material uses, with the key it came from
         let mut indices: Vec<(KeyPath, &IorModel)> = Vec::new();
         match &m {
@@ -150,7 +153,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
             }
             s => shape(s, &xf, ctx, &path.key("shape"))?,
         };
-        if !materials[m as usize].uses_uv() {
+        if !materials[m as usize].uses_uv() && normal_maps[m as usize].is_none() {
             for p in &mut shape_prims {
                 if let Primitive::Sphere(s) = p {
                     **s = s.as_ref().clone().without_uv();
@@ -193,6 +196,7 @@ pub fn build(file: &SceneFile, ctx: &Context) -> Result<Scene> {
         surfaces,
         object_frames,
         materials,
+        normal_maps,
         lights,
         light_primitives,
         background,

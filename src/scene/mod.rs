@@ -284,6 +284,9 @@ pub struct Scene {
     pub object_frames: Vec<Transform>,
     /// Materials.
     pub materials: Vec<Material>,
+    /// Per material (same index as in `materials`), the map that tilts its
+    /// shading normal, if it has one.
+    pub normal_maps: Vec<Option<crate::material::NormalMap>>,
     /// Lights.
     pub lights: Vec<Light>,
     /// Per light (same index as in `lights`), the index of its surface in

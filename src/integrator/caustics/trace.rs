@@ -146,6 +146,9 @@ pub fn trace_photon(
             else {
                 return;
             };
+            if !si.keeps(s.wi) {
+                return;
+            }
             let weight = s.weight(si.n).0.x * w.kr;
             let q = weight.min(1.0);
             if q.is_nan() || q <= 0.0 || rng.gen::<f32>() >= q {

@@ -2,6 +2,7 @@
 //! turned into a [`Material`], with the index-of-refraction and thin-film
 //! thickness tables they use.
 
+use super::normal_map;
 use super::*;
 use crate::material::{
     BlackFilm, Checker, Coat, Coated, CoatedBase, CoatingLayer, Conductor, Dielectric, Diffuse,
@@ -79,6 +80,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
         MaterialDef::Diffuse {
             reflectance,
             checker: c,
+            ..
         } => {
             let (texture, reflectance) = colour(reflectance, c, ctx, path, "reflectance")?;
             Material::Diffuse(Diffuse {
@@ -100,6 +102,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             kt,
             ior,
             checker: c,
+            ..
         } => {
             let k = |v: &Option<f64>, default: f64, key: &str| {
                 non_negative(v.unwrap_or(default), &path.key(key))
@@ -124,7 +127,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
                 checker: checker(c, ctx, &path.key("checker"))?,
             })
         }
-        MaterialDef::Mirror { reflectance } => Material::Mirror(Mirror {
+        MaterialDef::Mirror { reflectance, .. } => Material::Mirror(Mirror {
             reflectance: opt_spectrum(reflectance, 1.0, r, ctx, &path.key("reflectance"))?,
         }),
         MaterialDef::Dielectric {
@@ -133,6 +136,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             fresnel,
             roughness,
             multiple_scattering,
+            ..
         } => Material::Dielectric(Dielectric {
             ior: dispersive_ior(ior, ctx, &path.key("ior"))?,
             sigma_a_per_m: opt_spectrum(
@@ -155,6 +159,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             k,
             roughness,
             multiple_scattering,
+            ..
         } => {
             let multiple_scattering = multiple_scattering.unwrap_or(false);
             let roughness = microfacets(roughness, ctx, &path.key("roughness"))?;
@@ -205,6 +210,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             k,
             thickness: t,
             roughness,
+            ..
         } => {
             let k = opt_spectrum(k, 0.0, Role::Coefficient, ctx, &path.key("k"))?;
             Material::SoapFilm(Box::new(SoapFilm {
@@ -223,8 +229,10 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             layers,
             roughness,
             multiple_scattering,
+            ..
         } => {
             let base_path = path.key("base");
+            normal_map::refuse_inside(base, &base_path)?;
             let base = match material(base, ctx, &base_path)? {
                 Material::Dielectric(d) if d.roughness.is_none() => CoatedBase::Dielectric(d),
                 Material::Conductor(c) if c.roughness.is_none() => CoatedBase::Conductor(c),
@@ -273,6 +281,7 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             thickness_um,
             samples,
             max_depth,
+            ..
         } => Material::Layered(Box::new(layered(
             coat,
             base,
@@ -293,6 +302,7 @@ fn layered(
     path: &KeyPath,
 ) -> Result<Layered> {
     let coat_path = path.key("coat");
+    normal_map::refuse_inside(coat, &coat_path)?;
     let coat = match material(coat, ctx, &coat_path)? {
         Material::Dielectric(d) => Coat::Dielectric(d),
         Material::Coated(c) if c.is_transmissive() => Coat::Filmed(c),
@@ -305,6 +315,7 @@ fn layered(
         }
     };
     let base_path = path.key("base");
+    normal_map::refuse_inside(base, &base_path)?;
     let base = match material(base, ctx, &base_path)? {
         Material::Diffuse(d) => LayeredBase::Diffuse(d),
         Material::Conductor(c) => LayeredBase::Conductor(c),

@@ -125,10 +125,52 @@ pub(super) fn thickness_map(
 
 /// The map of `image`'s channel, each value v mapped to
 /// `black + (white − black)·v` (in f64, then rounded to f32).
-fn scalar_map(
+pub(super) fn scalar_map(
     image: &MapImage,
-    (black, white): (f64, f64),
+    ends: (f64, f64),
     ctx: &Context,
+    path: &KeyPath,
+) -> Result<ScalarTexture> {
+    let file = ctx.base_dir.join(image.file);
+    let (width, height, values) = read_channel(&file, image, path)?;
+    texture_of(image, &file, (width, height), values, ends, path)
+}
+
+/// The maps of a colour image's red, green and blue, each value mapped as
+/// [`scalar_map`] maps it: a normal map's three components.
+pub(super) fn rgb_maps(
+    image: &MapImage,
+    ends: (f64, f64),
+    ctx: &Context,
+    path: &KeyPath,
+) -> Result<[ScalarTexture; 3]> {
+    let file = ctx.base_dir.join(image.file);
+    let channels = read_channels(&file, image, path)?;
+    let size = (channels.width, channels.height);
+    let Some([r, g, b]) = channels.rgb else {
+        return Err(BuildError::new(
+            &path.key("path"),
+            format!(
+                "{}: a normal map needs red, green and blue channels (x, y, z);                  this image has none",
+                file.display()
+            ),
+        ));
+    };
+    Ok([
+        texture_of(image, &file, size, r, ends, path)?,
+        texture_of(image, &file, size, g, ends, path)?,
+        texture_of(image, &file, size, b, ends, path)?,
+    ])
+}
+
+/// The map of `values` (row-major from the top), each mapped to `black +
+/// (white − black)·v`, laid on the surface as `image` says.
+fn texture_of(
+    image: &MapImage,
+    file: &Path,
+    (width, height): (usize, usize),
+    values: Vec<f32>,
+    (black, white): (f64, f64),
     path: &KeyPath,
 ) -> Result<ScalarTexture> {
     let transform = uv_transform(image.uv, path)?;
@@ -136,8 +178,6 @@ fn scalar_map(
         None | Some(WrapDef::Repeat) => Wrap::Repeat,
         Some(WrapDef::Clamp) => Wrap::Clamp,
     };
-    let file = ctx.base_dir.join(image.file);
-    let (width, height, values) = read_channel(&file, image, path)?;
     let texels = values
         .into_iter()
         .map(|v| (black + (white - black) * v as f64) as f32)
@@ -185,6 +225,12 @@ struct Channels {
 
 /// The values of the channel `image` asks for, with the width and height.
 fn read_channel(file: &Path, image: &MapImage, path: &KeyPath) -> Result<(usize, usize, Vec<f32>)> {
+    let channels = read_channels(file, image, path)?;
+    pick(channels, image.channel, file, path)
+}
+
+/// The channels of `image`'s file.
+fn read_channels(file: &Path, image: &MapImage, path: &KeyPath) -> Result<Channels> {
     let key = path.key("path");
     let fail = |why: String| BuildError::new(&key, format!("{}: {why}", file.display()));
     if !file.is_file() {
@@ -194,25 +240,20 @@ fn read_channel(file: &Path, image: &MapImage, path: &KeyPath) -> Result<(usize,
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let channels = match ext.as_deref() {
-        Some("png") => read_png(file, image.encoding).map_err(fail)?,
-        Some("exr") if image.encoding.is_some() => {
-            return Err(BuildError::new(
-                &path.key("encoding"),
-                format!(
-                    "{}: `encoding` applies to PNG files; an OpenEXR's values are linear",
-                    file.display()
-                ),
-            ))
-        }
-        Some("exr") => read_exr(file).map_err(fail)?,
-        _ => {
-            return Err(fail(
-                "not an image type newton reads; valid: .png (8 or 16 bit) or .exr".into(),
-            ))
-        }
-    };
-    pick(channels, image.channel, file, path)
+    match ext.as_deref() {
+        Some("png") => read_png(file, image.encoding).map_err(fail),
+        Some("exr") if image.encoding.is_some() => Err(BuildError::new(
+            &path.key("encoding"),
+            format!(
+                "{}: `encoding` applies to PNG files; an OpenEXR's values are linear",
+                file.display()
+            ),
+        )),
+        Some("exr") => read_exr(file).map_err(fail),
+        _ => Err(fail(
+            "not an image type newton reads; valid: .png (8 or 16 bit) or .exr".into(),
+        )),
+    }
 }
 
 /// The channel `channel` of `c`, or the grey of a grey image by default.

@@ -19,6 +19,10 @@ pub enum MaterialDef {
         reflectance: Option<SpectrumDef>,
         /// A checkerboard of a second reflectance.
         checker: Option<CheckerDef>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// Phong / Whitted.
     Phong {
@@ -46,11 +50,19 @@ pub enum MaterialDef {
         ior: Option<f64>,
         /// A checkerboard of a second diffuse colour.
         checker: Option<CheckerDef>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// Perfect mirror.
     Mirror {
         /// ρ(λ).
         reflectance: Option<SpectrumDef>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// Fresnel interface to a transparent medium.
     Dielectric {
@@ -64,6 +76,10 @@ pub enum MaterialDef {
         roughness: Option<RoughnessDef>,
         /// Compensate the energy lost between microfacets; false by default.
         multiple_scattering: Option<bool>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// Metal with a complex index.
     Conductor {
@@ -77,6 +93,10 @@ pub enum MaterialDef {
         roughness: Option<RoughnessDef>,
         /// Compensate the energy lost between microfacets; false by default.
         multiple_scattering: Option<bool>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// A free-standing thin film (a soap bubble's wall).
     SoapFilm {
@@ -88,6 +108,10 @@ pub enum MaterialDef {
         thickness: ThicknessDef,
         /// GGX α of a crumpled film; 0 (the default) is smooth.
         roughness: Option<RoughnessDef>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// Thin-film layers on a dielectric or conductor base.
     Coated {
@@ -99,6 +123,10 @@ pub enum MaterialDef {
         roughness: Option<RoughnessDef>,
         /// Compensate the energy lost between microfacets; false by default.
         multiple_scattering: Option<bool>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
     /// A dielectric coat over a diffuse or metal base, by a random walk.
     Layered {
@@ -112,7 +140,102 @@ pub enum MaterialDef {
         samples: Option<u32>,
         /// Interface events per walk at most; 64 by default.
         max_depth: Option<u32>,
+        /// Tilts the shading normal by a picture of normals.
+        normal_map: Option<NormalMapDef>,
+        /// Tilts the shading normal by a height field.
+        bump_map: Option<BumpMapDef>,
     },
+}
+
+impl MaterialDef {
+    /// The material's normal map and bump map keys.
+    pub fn shading_maps(&self) -> (&Option<NormalMapDef>, &Option<BumpMapDef>) {
+        match self {
+            MaterialDef::Diffuse {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::Phong {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::Mirror {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::Dielectric {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::Conductor {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::SoapFilm {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::Coated {
+                normal_map,
+                bump_map,
+                ..
+            }
+            | MaterialDef::Layered {
+                normal_map,
+                bump_map,
+                ..
+            } => (normal_map, bump_map),
+        }
+    }
+}
+
+/// `normal_map = { path = "…" }`: tangent-space normals, (R, G, B) = (x, y,
+/// z)/2 + ½ (`material::normal_map`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(expecting = "a normal map table { path, uv_scale, uv_offset, uv_rotate_deg, wrap }")]
+pub struct NormalMapDef {
+    /// An RGB PNG (8 or 16 bit, values linear) or OpenEXR, relative to the
+    /// scene file.
+    pub path: String,
+    /// Multipliers of (u, v).
+    pub uv_scale: Option<[f64; 2]>,
+    /// Added to (u, v) after scaling and rotating.
+    pub uv_offset: Option<[f64; 2]>,
+    /// Rotation of (u, v), degrees counter-clockwise.
+    pub uv_rotate_deg: Option<f64>,
+    /// Beyond the picture: repeat (the default) or clamp.
+    pub wrap: Option<WrapDef>,
+}
+
+/// `bump_map = { path = "…", height_m = … }`: a height field, white
+/// `height_m` metres above black.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[serde(expecting = "a bump map table { path, height_m, channel, encoding, uv_scale, … }")]
+pub struct BumpMapDef {
+    /// A PNG (8 or 16 bit) or OpenEXR file, relative to the scene file.
+    pub path: String,
+    /// The height where the channel is 1, m (0 where it is 0).
+    pub height_m: f64,
+    /// Which channel; the grey of a grey image by default.
+    pub channel: Option<ChannelDef>,
+    /// How a PNG's values are encoded; linear by default.
+    pub encoding: Option<EncodingDef>,
+    /// Multipliers of (u, v).
+    pub uv_scale: Option<[f64; 2]>,
+    /// Added to (u, v) after scaling and rotating.
+    pub uv_offset: Option<[f64; 2]>,
+    /// Rotation of (u, v), degrees counter-clockwise.
+    pub uv_rotate_deg: Option<f64>,
+    /// Beyond the picture: repeat (the default) or clamp.
+    pub wrap: Option<WrapDef>,
 }
 
 /// One layer of a `coated` material's stack.
