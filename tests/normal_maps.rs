@@ -131,35 +131,10 @@ fn a_bump_ramp_tilts_the_normal_by_its_slope() {
     common::assert_mean(&common::render_rgb(&scene), lambert(1.0), "bump ramp");
 }
 
-/// A unit sphere of the material body `material` in a uniform background
-/// of radiance 1, by the path tracer (`common::mean_y_on_unit_sphere`).
+/// The white furnace of `common::furnace_toml`, 48 × 48 pixels, its
+/// files in `dir`.
 fn furnace(dir: &TestDir, material: &str, spp: u32) -> Scene {
-    scene_in(
-        dir,
-        &format!(
-            r#"
-            [render]
-            width = 48
-            height = 48
-            spp = {spp}
-            max_depth = 64
-            integrator = "path"
-            filter = {{ type = "box", radius_px = 0.5 }}
-            [camera]
-            type = "perspective"
-            position = [0, 0, 4]
-            look_at = [0, 0, 0]
-            fov_deg = 35
-            [background]
-            spectrum = 1.0
-            [materials.m]
-            {material}
-            [[objects]]
-            shape = {{ type = "sphere", center = [0, 0, 0], radius = 1 }}
-            material = "m"
-            "#
-        ),
-    )
+    scene_in(dir, &common::furnace_toml(material, 48, spp))
 }
 
 /// Writes `rough.exr`: 16 × 8 texels, each tilted 55° towards one of eight

@@ -280,33 +280,9 @@ fn a_map_table_knows_its_keys_and_type() {
     );
 }
 
-/// A scene of a unit sphere of the material body `material` at the origin
-/// seen from 4 m, in a uniform background of radiance 1, by the path
-/// tracer: 32 × 32 pixels, `spp` samples.
+/// The white furnace of `common::furnace_toml`, 32 × 32 pixels.
 fn sphere_scene(material: &str, spp: u32) -> newton::scene::Scene {
-    common::scene(&format!(
-        r#"
-        [render]
-        width = 32
-        height = 32
-        spp = {spp}
-        max_depth = 64
-        integrator = "path"
-        filter = {{ type = "box", radius_px = 0.5 }}
-        [camera]
-        type = "perspective"
-        position = [0, 0, 4]
-        look_at = [0, 0, 0]
-        fov_deg = 35
-        [background]
-        spectrum = 1.0
-        [materials.m]
-        {material}
-        [[objects]]
-        shape = {{ type = "sphere", center = [0, 0, 0], radius = 1 }}
-        material = "m"
-        "#
-    ))
+    common::scene(&common::furnace_toml(material, 32, spp))
 }
 
 /// A folder with `ramp.png`, 16 × 16 grey from black on the left to white

@@ -334,36 +334,19 @@ fn shade(
             let Some(s) = light.sample_li(si.p, sampler.next_2d(), wl) else {
                 continue;
             };
-            let cos_theta = s.wi.dot(si.n);
-            let above = cos_theta > 0.0 && s.wi.dot(si.n_geom) > 0.0;
-            if !above && !si.transmits_from(s.wi) {
-                continue;
+            let ray = ShadowRay {
+                wi: s.wi,
+                distance: s.distance,
+                light: Some(index as u32),
+                pdf: s.pdf,
+                divisor: 1.0,
+            };
+            if let Some((f_d, f_s)) = ray.light(scene, &si, &sh, branch, rays, || s.li, wl, sampler)
+            {
+                all_blocked = false;
+                diffuse += f_d;
+                specular += f_s;
             }
-            let cos_theta = cos_theta.abs();
-            let v = shadow::transmittance(
-                scene,
-                si.p,
-                si.n_geom,
-                s.wi,
-                s.distance,
-                Some(index as u32),
-                &si.media_towards(s.wi, branch.media),
-                wl,
-                sampler,
-            );
-            if v.is_black() {
-                continue;
-            }
-            all_blocked = false;
-            let (f_d, f_s) = si.mat.f(&sh, s.wi, wl);
-            let mut li = s.li * v * cos_theta;
-            if let (Some(q), true) = (s.pdf, rays > 0) {
-                let weights = si.mat.lobe_weights(&sh, wl);
-                let p = rays as f32 * si.mat.pdf(&sh, s.wi, weights, wl);
-                li *= power_heuristic(q, p);
-            }
-            diffuse += f_d * li;
-            specular += f_s * li;
         }
         let env_rays = env_rays(scene, branch);
         if env_rays > 0 {
@@ -522,10 +505,70 @@ fn background_light(
         (SampledSpectrum::ZERO, SampledSpectrum::ZERO, false);
     for _ in 0..env_rays {
         let (wi, pdf) = scene.background.sample_direction(sampler.next_2d());
+        if pdf <= 0.0 {
+            continue;
+        }
+        let q = env_rays as f32 * pdf;
+        let ray = ShadowRay {
+            wi,
+            distance: f32::INFINITY,
+            light: None,
+            pdf: Some(q),
+            divisor: q,
+        };
+        let radiance = || scene.background.eval(wi, wl);
+        if let Some((f_d, f_s)) = ray.light(scene, si, sh, branch, rays, radiance, wl, sampler) {
+            lit = true;
+            diffuse += f_d;
+            specular += f_s;
+        }
+    }
+    (diffuse, specular, lit)
+}
+
+/// A shadow ray from a surface with lobes towards a light or the
+/// background.
+struct ShadowRay {
+    /// Unit direction towards the emitter.
+    wi: Vec3,
+    /// Distance to it, m (infinite for the background).
+    distance: f32,
+    /// The light, an index into `Scene::lights` (`None`: the background).
+    light: Option<u32>,
+    /// The emitter's solid-angle density of `wi` (times the number of
+    /// rays drawn), for the power heuristic against the distribution rays;
+    /// `None` for a light no distribution ray can meet.
+    pdf: Option<f32>,
+    /// What the radiance is divided by: 1 for a light (its sample's
+    /// radiance is already the estimate), the density for the background.
+    divisor: f32,
+}
+
+impl ShadowRay {
+    /// The diffuse and the specular term, f L |cos θ| V / divisor each,
+    /// of the emitter's `radiance` (asked for only where the ray gets
+    /// through) at `si`, weighed against `rays` distribution rays by the
+    /// power heuristic where there are any; `None` where the emitter is
+    /// below the surface (and no rough interface transmits from there) or
+    /// the ray is blocked.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn light(
+        &self,
+        scene: &Scene,
+        si: &SurfaceInteraction,
+        sh: &Shading,
+        branch: &Branch,
+        rays: u32,
+        radiance: impl FnOnce() -> SampledSpectrum,
+        wl: &SampledWavelengths,
+        sampler: &mut Sampler,
+    ) -> Option<(SampledSpectrum, SampledSpectrum)> {
+        let wi = self.wi;
         let cos_theta = wi.dot(si.n);
         let above = cos_theta > 0.0 && wi.dot(si.n_geom) > 0.0;
-        if pdf <= 0.0 || (!above && !si.transmits_from(wi)) {
-            continue;
+        if !above && !si.transmits_from(wi) {
+            return None;
         }
         let media = si.media_towards(wi, branch.media);
         let v = shadow::transmittance(
@@ -533,27 +576,23 @@ fn background_light(
             si.p,
             si.n_geom,
             wi,
-            f32::INFINITY,
-            None,
+            self.distance,
+            self.light,
             &media,
             wl,
             sampler,
         );
         if v.is_black() {
-            continue;
+            return None;
         }
-        lit = true;
         let (f_d, f_s) = si.mat.f(sh, wi, wl);
-        let q = env_rays as f32 * pdf;
-        let mut li = scene.background.eval(wi, wl) * v * (cos_theta.abs() / q);
-        if rays > 0 {
+        let mut li = radiance() * v * (cos_theta.abs() / self.divisor);
+        if let (Some(q), true) = (self.pdf, rays > 0) {
             let weights = si.mat.lobe_weights(sh, wl);
             li *= power_heuristic(q, rays as f32 * si.mat.pdf(sh, wi, weights, wl));
         }
-        diffuse += f_d * li;
-        specular += f_s * li;
+        Some((f_d * li, f_s * li))
     }
-    (diffuse, specular, lit)
 }
 
 /// The light a rough surface at `si` reflects or transmits from the rest

@@ -72,6 +72,36 @@ pub fn assert_mean(pixels: &[DVec3], expected: DVec3, what: &str) {
     }
 }
 
+/// A white furnace: a unit sphere of the material body `material` (TOML
+/// keys of `[materials.m]`) at the origin in a uniform background of
+/// radiance 1, seen from 4 m on +z by the path tracer (depth 64, box
+/// filter of one pixel): `size` × `size` pixels of `spp` samples.
+pub fn furnace_toml(material: &str, size: u32, spp: u32) -> String {
+    format!(
+        r#"
+        [render]
+        width = {size}
+        height = {size}
+        spp = {spp}
+        max_depth = 64
+        integrator = "path"
+        filter = {{ type = "box", radius_px = 0.5 }}
+        [camera]
+        type = "perspective"
+        position = [0, 0, 4]
+        look_at = [0, 0, 0]
+        fov_deg = 35
+        [background]
+        spectrum = 1.0
+        [materials.m]
+        {material}
+        [[objects]]
+        shape = {{ type = "sphere", center = [0, 0, 0], radius = 1 }}
+        material = "m"
+        "#
+    )
+}
+
 /// The mean Y of the pixels whose ray meets the unit sphere at the origin
 /// with room to spare (for the furnace scenes with the camera at 4 m on +z).
 pub fn mean_y_on_unit_sphere(scene: &Scene) -> f64 {
