@@ -1805,7 +1805,10 @@ fn an_image_texture_as_an_emission() {
         &dir.render(&[]),
         "scene.toml:23:21",
         "lights[0].spectrum.type",
-        &["an image texture is taken only as a diffuse colour"],
+        &[
+            "an image texture is taken only as a material's colour",
+            "`mirror` material",
+        ],
     );
 }
 

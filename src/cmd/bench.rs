@@ -13,7 +13,7 @@ mod meshes;
 use clap::Args;
 use newton::integrator::{render, RenderStats};
 use newton::material::{
-    Dielectric, FresnelModel, ImageTexture, Material, TrowbridgeReitz, UvTransform, Wrap,
+    Dielectric, FresnelModel, ImageTexture, Material, Textured, TrowbridgeReitz, UvTransform, Wrap,
 };
 use newton::optics::Ior;
 use newton::scene::sky_model::{SkyLight, SkyModel};
@@ -124,8 +124,8 @@ fn textured_floor(args: &BenchArgs) -> Result<(), Failure> {
         let mut scene = parse(name, source)?;
         for m in &mut scene.materials {
             if let Material::Diffuse(d) = m {
-                if d.checker.take().is_some() {
-                    d.texture = Some(texture.clone());
+                if matches!(d.reflectance, Textured::Checker(_)) {
+                    d.reflectance = Textured::Image(texture.clone());
                 }
             }
         }

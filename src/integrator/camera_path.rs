@@ -15,10 +15,10 @@
 //! wavelength instead (see `caustics`).
 
 use super::media::{medium_ior, medium_sigma_a, Medium};
-use crate::material::Interface;
+use crate::material::{Interface, TexCoord};
 use crate::scene::Scene;
 use crate::spectrum::SampledWavelengths;
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 
 /// One hit of a camera branch and the way its child left it.
 #[derive(Clone, Copy, Debug)]
@@ -39,8 +39,8 @@ pub struct PathNode<'a> {
     pub tir: bool,
     /// The hit point in the object's frame, m.
     pub p_object: Vec3,
-    /// The hit's surface coordinates.
-    pub uv: Vec2,
+    /// The hit's surface coordinates and their footprint.
+    pub tex: TexCoord,
     /// The medium whose index is on the side the ray arrived from.
     pub incident: Option<Medium>,
     /// The medium whose index is on the far side.
@@ -75,7 +75,7 @@ pub fn throughput_at(
             from_outside: n.from_outside,
             tir: n.tir,
             p_object: n.p_object,
-            uv: n.uv,
+            tex: n.tex,
         };
         let split = scene.materials[n.material as usize].split(&at, wl);
         let w = if n.reflect {

@@ -213,7 +213,7 @@ impl SurfaceInteraction<'_> {
             from_outside: self.entering,
             tir,
             p_object: self.p_object(),
-            uv: self.tex.uv,
+            tex: self.tex,
         }
     }
 

@@ -11,7 +11,7 @@
 //! of the ray tree: no allocation per ray.
 
 use crate::geometry::{Ray, INSIDE_PROBE};
-use crate::material::{Interface, Material};
+use crate::material::{Interface, Material, TexCoord};
 use crate::scene::{Scene, Surface};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::{Vec2, Vec3};
@@ -216,7 +216,7 @@ impl Crossing {
             from_outside,
             tir,
             p_object: scene.object_frames[object as usize].inv_point(p),
-            uv,
+            tex: TexCoord::at(uv),
         }
     }
 }

@@ -419,7 +419,7 @@ fn shade(
         from_outside: at.from_outside,
         tir: at.tir,
         p_object: at.p_object,
-        uv: at.uv,
+        tex: at.tex,
         incident: si.cross.incident,
         transmitted: si.cross.transmitted,
         reflect,

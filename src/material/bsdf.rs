@@ -299,7 +299,7 @@ impl Material {
                     0.0
                 };
                 let s = if m.ks > 0.0 {
-                    m.ks * m.specular.sample(wl).average()
+                    m.ks * m.specular.sample(at.tex, wl).average()
                 } else {
                     0.0
                 };

@@ -51,15 +51,6 @@ fn floor_i64(x: f32) -> i64 {
     t.saturating_sub(((t as f32) > x) as i64)
 }
 
-/// The diffuse colour at `uv`: `base`, or the checker's on its odd squares.
-#[inline]
-pub fn pick<'a>(base: &'a Spectrum, checker: &'a Option<Checker>, uv: Vec2) -> &'a Spectrum {
-    match checker {
-        Some(c) if c.is_odd(uv) => &c.reflectance,
-        _ => base,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

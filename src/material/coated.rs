@@ -140,7 +140,7 @@ impl Coated {
         for (slot, layer) in stack.iter_mut().zip(&self.layers[..count]) {
             *slot = Layer4 {
                 ior: ComplexIor4::new(layer.ior.sample(wl).0, layer.k.sample(wl).0),
-                thickness_nm: layer.thickness.thickness_nm(at.p_object, at.uv),
+                thickness_nm: layer.thickness.thickness_nm(at.p_object, at.tex.uv),
             };
         }
         let stack = &mut stack[..count];
@@ -187,7 +187,7 @@ impl Coated {
                     from_outside: at.from_outside,
                     tir,
                     p_object: at.p_object,
-                    uv: at.tex.uv,
+                    tex: at.tex,
                 };
                 self.split(&interface, wl)
             },
@@ -219,7 +219,7 @@ impl Coated {
                     from_outside: at.from_outside,
                     tir: false,
                     p_object: at.p_object,
-                    uv: at.tex.uv,
+                    tex: at.tex,
                 };
                 single * conductor_factor(&d, wo, self.split(&normal, wl).reflect)
             }
@@ -269,7 +269,7 @@ impl Coated {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::material::FresnelModel;
+    use crate::material::{FresnelModel, TexCoord};
     use crate::optics::{fr_dielectric, Ior};
     use crate::spectrum::metals::named_conductor;
     use glam::Vec3;
@@ -300,7 +300,7 @@ mod tests {
             from_outside,
             tir: false,
             p_object: Vec3::ZERO,
-            uv: Vec2::ZERO,
+            tex: TexCoord::default(),
         }
     }
 

@@ -4,11 +4,11 @@
 //! f_r = ρ(λ) / π, with ρ the hemispherical reflectance (Lambert 1760; pbrt-v4
 //! §9.2 `DiffuseBxDF`). Energy is conserved for ρ ≤ 1.
 //!
-//! | key           | type     | default | unit                   |
-//! |---------------|----------|---------|------------------------|
-//! | `type`        | string   | —       | `"diffuse"`            |
-//! | `reflectance` | spectrum | 0.5     | dimensionless, [0, 1]  |
-//! | `checker`     | table    | none    | a checkerboard (`checker.rs`) |
+//! | key           | type              | default | unit                   |
+//! |---------------|-------------------|---------|------------------------|
+//! | `type`        | string            | —       | `"diffuse"`            |
+//! | `reflectance` | spectrum or image | 0.5     | dimensionless, [0, 1]  |
+//! | `checker`     | table             | none    | a checkerboard (`checker.rs`) |
 //!
 //! `reflectance` may be an image texture, RGB or spectral (`texture/`).
 //!
@@ -18,21 +18,16 @@
 //! reflectance = { type = "rgb", rgb = [0.8, 0.2, 0.2] }
 //! ```
 
-use super::checker::Checker;
-use super::texture::{diffuse_colour, ImageTexture, TexCoord};
+use super::texture::{TexCoord, Textured};
 use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
 use std::f32::consts::FRAC_1_PI;
-use std::sync::Arc;
 
 /// A Lambertian surface of reflectance ρ(λ).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Diffuse {
-    /// Hemispherical reflectance ρ(λ), in [0, 1].
-    pub reflectance: Spectrum,
-    /// An optional checkerboard of a second reflectance.
-    pub checker: Option<Checker>,
-    /// An optional image texture, which replaces the reflectance.
-    pub texture: Option<Arc<ImageTexture>>,
+    /// Hemispherical reflectance ρ(λ), in [0, 1]: constant, a
+    /// checkerboard or an image texture.
+    pub reflectance: Textured,
 }
 
 impl Diffuse {
@@ -40,16 +35,14 @@ impl Diffuse {
     /// builder, which knows where it was written.
     pub fn new(reflectance: Spectrum) -> Self {
         Self {
-            reflectance,
-            checker: None,
-            texture: None,
+            reflectance: reflectance.into(),
         }
     }
 
     /// f_r = ρ(tex) / π, sr⁻¹.
     #[inline]
     pub fn eval(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
-        diffuse_colour(&self.reflectance, &self.checker, &self.texture, tex, wl) * FRAC_1_PI
+        self.reflectance.sample(tex, wl) * FRAC_1_PI
     }
 }
 

@@ -189,7 +189,7 @@ impl Layered {
     pub fn uses_uv(&self) -> bool {
         let map = |r: Option<&Roughness>| r.is_some_and(Roughness::uses_uv);
         let base = match &self.base {
-            LayeredBase::Diffuse(d) => d.checker.is_some() || d.texture.is_some(),
+            LayeredBase::Diffuse(d) => d.reflectance.uses_uv(),
             LayeredBase::Conductor(c) => map(c.roughness.as_ref()),
         };
         let films = matches!(&self.coat, Coat::Filmed(c) if c.uses_uv());
@@ -205,14 +205,7 @@ impl Layered {
         }
         let cos = at.wo.dot(at.n()).max(0.0);
         let n_coat = self.dielectric().ior(wl);
-        let s = self.coat_split(
-            true,
-            cos,
-            at.n_incident,
-            n_coat,
-            (at.p_object, at.tex.uv),
-            wl,
-        );
+        let s = self.coat_split(true, cos, at.n_incident, n_coat, (at.p_object, at.tex), wl);
         1.0 - s.reflect.average()
     }
 
@@ -277,7 +270,7 @@ impl Layered {
             return Split::NONE;
         }
         let n_coat = self.dielectric().ior(wl);
-        let point = (at.p_object, at.uv);
+        let point = (at.p_object, at.tex);
         let s = self.coat_split(true, at.cos_theta_i, at.n_incident, n_coat, point, wl);
         Split {
             reflect: s.reflect,
@@ -286,7 +279,7 @@ impl Layered {
     }
 
     /// The coat's R and T at cos θ from above (outside) or below, at the
-    /// object-frame point and surface coordinates `(p_object, uv)` (where
+    /// object-frame point and surface coordinates `(p_object, tex)` (where
     /// its films' thicknesses are looked up).
     fn coat_split(
         &self,
@@ -294,7 +287,7 @@ impl Layered {
         cos: f32,
         n_outside: SampledSpectrum,
         n_coat: SampledSpectrum,
-        (p_object, uv): (Vec3, Vec2),
+        (p_object, tex): (Vec3, TexCoord),
         wl: &SampledWavelengths,
     ) -> Split {
         let (n_i, n_t) = if from_above {
@@ -314,7 +307,7 @@ impl Layered {
                     from_outside: from_above,
                     tir,
                     p_object,
-                    uv,
+                    tex,
                 },
                 wl,
             ),
@@ -368,7 +361,7 @@ impl Walk<'_> {
 
     fn coat_split(&self, from_above: bool, cos: f32) -> Split {
         let (n_outside, n_coat) = (self.n_outside, self.n_coat);
-        let point = (self.p_object, self.tex.uv);
+        let point = (self.p_object, self.tex);
         self.layered
             .coat_split(from_above, cos, n_outside, n_coat, point, self.wl)
     }

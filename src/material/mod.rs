@@ -52,14 +52,14 @@ pub use noise::{PerlinNoise, MAX_OCTAVES, NOISE_BOUND, NOISE_LIPSCHITZ};
 pub use phong::Phong;
 pub use scalar_map::{microfacets_at, Roughness, ScalarTexture};
 pub use soap_film::SoapFilm;
-pub use texture::{ImageTexture, TexCoord, TextureError, UvTransform, Wrap};
+pub use texture::{ImageTexture, TexCoord, TextureError, Textured, UvTransform, Wrap};
 pub use thickness::{
     BaseField, BlackFilm, Swirl, ThicknessError, ThicknessField, BLACK_FILM_THICKNESS_NM,
     BLACK_FILM_THRESHOLD_NM, DRAINAGE_EXPONENT, SWIRL_OCTAVES, SWIRL_WARP,
 };
 
 use crate::spectrum::{SampledSpectrum, SampledWavelengths};
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 
 /// Any material newton can render.
 #[derive(Clone, Debug, PartialEq)]
@@ -135,19 +135,20 @@ impl Material {
     }
 
     /// True if the material varies with the surface coordinates `uv` (a
-    /// checkerboard, an image texture, a roughness or thickness map);
+    /// checkerboard, an image texture on any colour key, a roughness or
+    /// thickness map);
     /// surfaces of other materials need not compute them.
     pub fn uses_uv(&self) -> bool {
         let map = |r: &Option<Roughness>| r.as_ref().is_some_and(Roughness::uses_uv);
         match self {
-            Material::Diffuse(m) => m.checker.is_some() || m.texture.is_some(),
-            Material::Phong(m) => m.checker.is_some() || m.texture.is_some(),
+            Material::Diffuse(m) => m.reflectance.uses_uv(),
+            Material::Phong(m) => m.uses_uv(),
             Material::Layered(m) => m.uses_uv(),
             Material::Dielectric(m) => map(&m.roughness),
             Material::Conductor(m) => map(&m.roughness),
             Material::SoapFilm(m) => map(&m.roughness) || m.thickness.uses_uv(),
             Material::Coated(m) => map(&m.roughness) || m.uses_uv(),
-            Material::Mirror(_) => false,
+            Material::Mirror(m) => m.reflectance.uses_uv(),
         }
     }
 
@@ -201,11 +202,8 @@ impl Material {
     pub fn split(&self, at: &Interface, wl: &SampledWavelengths) -> Split {
         match self {
             Material::Diffuse(_) => Split::NONE,
-            Material::Phong(m) => m.split(at.tir, wl),
-            Material::Mirror(m) => Split {
-                reflect: m.reflectance.sample(wl),
-                transmit: SampledSpectrum::ZERO,
-            },
+            Material::Phong(m) => m.split(at.tex, at.tir, wl),
+            Material::Mirror(m) => m.split(at.tex, wl),
             // A rough interface has no delta component: it is a lobe
             Material::Dielectric(m) if m.roughness.is_some() => Split::NONE,
             Material::Dielectric(m) => m.split(at.cos_theta_i, at.eta_it(), at.tir),
@@ -231,7 +229,7 @@ impl Material {
     pub fn shadow_transmittance(&self, at: &Interface, wl: &SampledWavelengths) -> SampledSpectrum {
         match self {
             Material::Dielectric(m) => m.split(at.cos_theta_i, at.eta_it(), false).transmit,
-            Material::Phong(m) if m.kt > 0.0 => m.split(false, wl).transmit,
+            Material::Phong(m) if m.kt > 0.0 => m.split(at.tex, false, wl).transmit,
             Material::SoapFilm(m) => m.split(at, wl).transmit,
             Material::Coated(m) => m.split(&Interface { tir: false, ..*at }, wl).transmit,
             Material::Diffuse(_)
@@ -263,9 +261,11 @@ pub struct Interface {
     pub tir: bool,
     /// The hit point in the object's own frame (before its `transform`), m.
     pub p_object: Vec3,
-    /// The hit's surface coordinates (see [`crate::geometry::Hit::uv`]),
-    /// where thickness maps are looked up.
-    pub uv: Vec2,
+    /// The hit's surface coordinates (see [`crate::geometry::Hit::uv`])
+    /// and their footprint per pixel, where thickness maps and the colour
+    /// textures of `mirror` and `phong` are looked up (zero derivatives
+    /// where no footprint is known: the finest level).
+    pub tex: TexCoord,
 }
 
 impl Interface {

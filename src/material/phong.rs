@@ -29,52 +29,54 @@
 //!   a medium of that index, and where Snell's law has no solution (total
 //!   internal reflection) the k_t ρ_t weight joins the reflected ray.
 //!
-//! | key            | type     | default | unit                              |
-//! |----------------|----------|---------|-----------------------------------|
-//! | `type`         | string   | —       | `"phong"`                         |
-//! | `diffuse`      | spectrum | 0.5     | ρ_d, dimensionless, [0, 1]        |
-//! | `specular`     | spectrum | 1.0     | ρ_s, dimensionless, [0, 1]        |
-//! | `mirror`       | spectrum | 1.0     | ρ_r, dimensionless, [0, 1]        |
-//! | `transmission` | spectrum | 1.0     | ρ_t, dimensionless, [0, 1]        |
-//! | `ka`           | number   | 0.0     | k_a, ambient weight, ≥ 0          |
-//! | `kd`           | number   | 1.0     | k_d, diffuse weight, ≥ 0          |
-//! | `ks`           | number   | 0.0     | k_s, specular weight, ≥ 0         |
-//! | `kr`           | number   | 0.0     | k_r, mirror weight, ≥ 0           |
-//! | `kt`           | number   | 0.0     | k_t, transmission weight, ≥ 0     |
-//! | `shininess`    | number   | 32      | Phong exponent n, ≥ 0             |
-//! | `ior`          | number   | none    | index behind the surface, ≥ 1     |
-//! | `checker`      | table    | none    | a checkerboard of ρ_d (`checker.rs`) |
+//! | key            | type              | default | unit                       |
+//! |----------------|-------------------|---------|----------------------------|
+//! | `type`         | string            | —       | `"phong"`                  |
+//! | `diffuse`      | spectrum or image | 0.5     | ρ_d, dimensionless, [0, 1] |
+//! | `specular`     | spectrum or image | 1.0     | ρ_s, dimensionless, [0, 1] |
+//! | `mirror`       | spectrum or image | 1.0     | ρ_r, dimensionless, [0, 1] |
+//! | `transmission` | spectrum or image | 1.0     | ρ_t, dimensionless, [0, 1] |
+//! | `ka`           | number            | 0.0     | k_a, ambient weight, ≥ 0   |
+//! | `kd`           | number            | 1.0     | k_d, diffuse weight, ≥ 0   |
+//! | `ks`           | number            | 0.0     | k_s, specular weight, ≥ 0  |
+//! | `kr`           | number            | 0.0     | k_r, mirror weight, ≥ 0    |
+//! | `kt`           | number            | 0.0     | k_t, transmission weight, ≥ 0 |
+//! | `shininess`    | number            | 32      | Phong exponent n, ≥ 0      |
+//! | `ior`          | number            | none    | index behind the surface, ≥ 1 |
+//! | `checker`      | table             | none    | a checkerboard of ρ_d (`checker.rs`) |
 //!
-//! `diffuse` may be an image texture, RGB or spectral (`texture/`).
+//! Each of the four colours may be an image texture, RGB or spectral
+//! (`texture/`), looked up at the hit's (u, v) and MIP-filtered by its
+//! footprint: ρ_d, ρ_s, ρ_r or ρ_t above is then ρ(u, v, λ). The checker
+//! belongs to `diffuse`, which then takes no image.
 //!
 //! ```toml
 //! [materials.plastic]
 //! type = "phong"
 //! diffuse = { type = "rgb", rgb = [0.1, 0.3, 0.8] }
+//! specular = { type = "image", path = "scratches.png" }
 //! ka = 0.1
 //! kd = 0.8
 //! ks = 0.2
 //! shininess = 64
 //! ```
 
-use super::checker::Checker;
-use super::texture::{diffuse_colour, ImageTexture, TexCoord};
+use super::texture::{TexCoord, Textured};
 use super::Split;
 use crate::optics::reflect;
-use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
+use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::Vec3;
 use std::f32::consts::{FRAC_1_PI, PI};
-use std::sync::Arc;
 
 /// The Phong / Whitted material.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Phong {
-    /// Diffuse reflectance ρ_d(λ).
-    pub diffuse: Spectrum,
+    /// Diffuse reflectance ρ_d(λ): constant, a checkerboard or an image.
+    pub diffuse: Textured,
     /// Specular reflectance ρ_s(λ).
-    pub specular: Spectrum,
+    pub specular: Textured,
     /// Mirror reflectance ρ_r(λ).
-    pub mirror: Spectrum,
+    pub mirror: Textured,
     /// Ambient weight k_a.
     pub ka: f32,
     /// Diffuse weight k_d.
@@ -84,25 +86,32 @@ pub struct Phong {
     /// Mirror weight k_r.
     pub kr: f32,
     /// Transmission ρ_t(λ).
-    pub transmission: Spectrum,
+    pub transmission: Textured,
     /// Transmission weight k_t.
     pub kt: f32,
     /// Index of refraction behind the surface, if the transmitted ray refracts.
     pub ior: Option<f32>,
-    /// An optional checkerboard of a second diffuse colour.
-    pub checker: Option<Checker>,
-    /// An optional image texture, which replaces the diffuse colour.
-    pub texture: Option<Arc<ImageTexture>>,
     /// Phong exponent n.
     pub shininess: f32,
 }
 
 impl Phong {
-    /// The diffuse colour ρ_d at `tex`: the texture's, the checker's or
-    /// the material's own.
+    /// The diffuse colour ρ_d at `tex`.
     #[inline]
     pub fn diffuse_at(&self, tex: TexCoord, wl: &SampledWavelengths) -> SampledSpectrum {
-        diffuse_colour(&self.diffuse, &self.checker, &self.texture, tex, wl)
+        self.diffuse.sample(tex, wl)
+    }
+
+    /// True if any of the four colours varies over the surface.
+    pub fn uses_uv(&self) -> bool {
+        [
+            &self.diffuse,
+            &self.specular,
+            &self.mirror,
+            &self.transmission,
+        ]
+        .iter()
+        .any(|c| c.uses_uv())
     }
 
     /// The two lobes (f_d, f_s) = (k_d ρ_d/π, k_s ρ_s (n+2)/(2π) max(0, r·wo)ⁿ)
@@ -124,7 +133,7 @@ impl Phong {
         if self.ks > 0.0 {
             let cos_alpha = reflect(wi, n).dot(wo).max(0.0);
             let lobe = (self.shininess + 2.0) / (2.0 * PI) * cos_alpha.powf(self.shininess);
-            f_s = self.specular.sample(wl) * (self.ks * lobe);
+            f_s = self.specular.sample(tex, wl) * (self.ks * lobe);
         }
         (f_d, f_s)
     }
@@ -138,17 +147,17 @@ impl Phong {
         }
     }
 
-    /// (k_r ρ_r, k_t ρ_t); under total internal reflection (`tir`) the
-    /// transmitted weight joins the reflected one.
+    /// (k_r ρ_r(tex), k_t ρ_t(tex)); under total internal reflection
+    /// (`tir`) the transmitted weight joins the reflected one.
     #[inline]
-    pub fn split(&self, tir: bool, wl: &SampledWavelengths) -> Split {
+    pub fn split(&self, tex: TexCoord, tir: bool, wl: &SampledWavelengths) -> Split {
         let mut reflect = SampledSpectrum::ZERO;
         let mut transmit = SampledSpectrum::ZERO;
         if self.kr > 0.0 {
-            reflect = self.mirror.sample(wl) * self.kr;
+            reflect = self.mirror.sample(tex, wl) * self.kr;
         }
         if self.kt > 0.0 {
-            transmit = self.transmission.sample(wl) * self.kt;
+            transmit = self.transmission.sample(tex, wl) * self.kt;
         }
         if tir {
             reflect += transmit;
@@ -171,9 +180,10 @@ impl Phong {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::spectrum::Spectrum;
 
     fn phong(kd: f32, ks: f32, shininess: f32) -> Phong {
-        let one = Spectrum::constant(1.0).unwrap();
+        let one = Textured::from(Spectrum::constant(1.0).unwrap());
         Phong {
             diffuse: one.clone(),
             specular: one.clone(),
@@ -185,9 +195,34 @@ mod tests {
             kr: 0.0,
             kt: 0.0,
             ior: None,
-            checker: None,
-            texture: None,
             shininess,
+        }
+    }
+
+    #[test]
+    fn any_colour_with_a_picture_asks_for_uv() {
+        // A one-texel picture on each key in turn: `uses_uv` is what makes
+        // a hit compute (u, v) and its footprint
+        let table = crate::spectrum::rgb::RgbToSpectrumTable::srgb();
+        let t = crate::material::ImageTexture::rgb(
+            (1, 1),
+            &[[0.5; 3]],
+            table,
+            crate::material::Wrap::Repeat,
+            crate::material::UvTransform::IDENTITY,
+        );
+        let image = Textured::Image(std::sync::Arc::new(t.unwrap()));
+        assert!(!phong(1.0, 1.0, 8.0).uses_uv());
+        for key in 0..4 {
+            let mut m = phong(1.0, 1.0, 8.0);
+            let colour = [
+                &mut m.diffuse,
+                &mut m.specular,
+                &mut m.mirror,
+                &mut m.transmission,
+            ];
+            *colour.into_iter().nth(key).unwrap() = image.clone();
+            assert!(m.uses_uv(), "colour {key}");
         }
     }
 

@@ -72,7 +72,7 @@ fn flat_at(at: &Shading, cos_theta_i: f32) -> Interface {
         from_outside: at.from_outside,
         tir: false,
         p_object: at.p_object,
-        uv: at.tex.uv,
+        tex: at.tex,
     }
 }
 
@@ -112,7 +112,7 @@ impl SoapFilm {
     /// lobe).
     #[inline]
     pub fn split(&self, at: &Interface, wl: &SampledWavelengths) -> Split {
-        let Some(d) = microfacets_at(&self.roughness, at.uv) else {
+        let Some(d) = microfacets_at(&self.roughness, at.tex.uv) else {
             return self.smooth_split(at, wl);
         };
         let alpha = (d.alpha_x * d.alpha_y).sqrt();
@@ -214,7 +214,7 @@ impl SoapFilm {
     fn smooth_split(&self, at: &Interface, wl: &SampledWavelengths) -> Split {
         let n0 = at.n_incident.0;
         let n1 = self.ior.sample(wl).0;
-        let d = self.thickness.thickness_nm(at.p_object, at.uv);
+        let d = self.thickness.thickness_nm(at.p_object, at.tex.uv);
         if self.lossless {
             if let Some(r) = free_standing_film_reflectance4(n0, n1, d, at.cos_theta_i, wl.lambda) {
                 let reflect = SampledSpectrum(r);
@@ -243,6 +243,7 @@ impl SoapFilm {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::material::TexCoord;
     use crate::optics::Ior;
     use glam::{Vec3, Vec4};
 
@@ -264,7 +265,7 @@ mod tests {
             from_outside: true,
             tir: false,
             p_object: Vec3::ZERO,
-            uv: Vec2::ZERO,
+            tex: TexCoord::default(),
         }
     }
 

@@ -54,18 +54,16 @@ fn assert_follows_its_pdf(name: &str, m: &Material, at: Shading) {
 
 fn phong(kd: f32, ks: f32, shininess: f32) -> Material {
     Material::Phong(Phong {
-        diffuse: Spectrum::constant(0.6).unwrap(),
-        specular: Spectrum::constant(0.9).unwrap(),
-        mirror: Spectrum::constant(1.0).unwrap(),
+        diffuse: Spectrum::constant(0.6).unwrap().into(),
+        specular: Spectrum::constant(0.9).unwrap().into(),
+        mirror: Spectrum::constant(1.0).unwrap().into(),
         ka: 0.0,
         kd,
         ks,
         kr: 0.0,
-        transmission: Spectrum::constant(1.0).unwrap(),
+        transmission: Spectrum::constant(1.0).unwrap().into(),
         kt: 0.0,
         ior: None,
-        checker: None,
-        texture: None,
         shininess,
     })
 }

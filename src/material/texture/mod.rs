@@ -1,4 +1,5 @@
-//! Image textures: a picture on a surface as its diffuse reflectance.
+//! Image textures: a picture on a surface as one of its reflectances
+//! (any colour key of a material, [`Textured`]).
 //!
 //! A texture holds a reflectance spectrum per texel, in one of two forms
 //! (an enum, so a lookup dispatches statically):
@@ -44,16 +45,16 @@ mod mip;
 mod spectral;
 #[cfg(test)]
 mod tests;
+mod textured;
 
 use mip::{level_for, pyramid, trilinear, Level};
 use spectral::SpectralTexels;
+pub use textured::Textured;
 
-use super::checker::{pick, Checker};
 use crate::spectrum::rgb::{srgb_reflectance_sigmoid, RgbSigmoid, RgbToSpectrumTable};
-use crate::spectrum::{SampledSpectrum, SampledWavelengths, Spectrum};
+use crate::spectrum::{SampledSpectrum, SampledWavelengths};
 use glam::{Vec2, Vec3};
 use std::collections::HashMap;
-use std::sync::Arc;
 use thiserror::Error;
 
 /// Surface coordinates with their screen-space derivatives: what a texture
@@ -103,22 +104,6 @@ impl TexCoord {
             duv_dx: solve(dpdx),
             duv_dy: solve(dpdy),
         }
-    }
-}
-
-/// The diffuse colour of `diffuse` and `phong` surfaces at `tex`: the image
-/// texture's where there is one, else the checker's or the material's own.
-#[inline]
-pub fn diffuse_colour(
-    base: &Spectrum,
-    checker: &Option<Checker>,
-    texture: &Option<Arc<ImageTexture>>,
-    tex: TexCoord,
-    wl: &SampledWavelengths,
-) -> SampledSpectrum {
-    match texture {
-        Some(t) => t.sample(tex, wl),
-        None => pick(base, checker, tex.uv).sample(wl),
     }
 }
 

@@ -3,6 +3,7 @@
 
 use super::*;
 use crate::spectrum::rgb::RgbToSpectrumTable;
+use crate::spectrum::Spectrum;
 use glam::Vec4;
 
 fn wl() -> SampledWavelengths {

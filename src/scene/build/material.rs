@@ -5,10 +5,9 @@
 use super::*;
 use crate::material::{
     BlackFilm, Checker, Coat, Coated, CoatedBase, CoatingLayer, Conductor, Dielectric, Diffuse,
-    FresnelModel, ImageTexture, Layered, LayeredBase, Mirror, Phong, SoapFilm, Swirl,
-    ThicknessError, ThicknessField, BLACK_FILM_THICKNESS_NM, BLACK_FILM_THRESHOLD_NM,
-    DEFAULT_MAX_DEPTH, DRAINAGE_EXPONENT, MAX_LAYERS, MAX_OCTAVES, SMOOTH_ALPHA, SWIRL_OCTAVES,
-    SWIRL_WARP,
+    FresnelModel, Layered, LayeredBase, Mirror, Phong, SoapFilm, Swirl, Textured, ThicknessError,
+    ThicknessField, BLACK_FILM_THICKNESS_NM, BLACK_FILM_THRESHOLD_NM, DEFAULT_MAX_DEPTH,
+    DRAINAGE_EXPONENT, MAX_LAYERS, MAX_OCTAVES, SMOOTH_ALPHA, SWIRL_OCTAVES, SWIRL_WARP,
 };
 use crate::material::{Roughness, TrowbridgeReitz};
 use crate::optics::{named_ior, Ior, IorModel, GLASS_NAMES};
@@ -48,45 +47,42 @@ fn microfacets(
     Ok((ax.max(ay) >= SMOOTH_ALPHA).then(|| TrowbridgeReitz::new(ax, ay).into()))
 }
 
-/// A diffuse colour key (`key` of the material at `path`, default 0.5):
-/// an image texture, or a reflectance spectrum (beside a texture, a grey
-/// that nothing reads). A texture takes no checker.
+/// A colour key (`key` of the material at `path`, a reflectance, `default`
+/// where absent): an image texture, or a spectrum with the material's
+/// `checker` if it has one (only a diffuse colour key is given one). A
+/// texture takes no checker.
 fn colour(
     def: &Option<SpectrumDef>,
-    checker: &Option<CheckerDef>,
+    default: f64,
+    checker_def: &Option<CheckerDef>,
     ctx: &Context,
-    path: &KeyPath,
-    key: &str,
-) -> Result<(Option<Arc<ImageTexture>>, Spectrum)> {
-    let texture = texture::diffuse_texture(def, ctx, &path.key(key))?;
-    if texture.is_none() {
-        let s = opt_spectrum(def, 0.5, Role::Reflectance, ctx, &path.key(key))?;
-        return Ok((None, s));
+    (path, key): (&KeyPath, &str),
+) -> Result<Textured> {
+    let at = path.key(key);
+    if let Some(texture) = texture::image_texture(def, ctx, &at)? {
+        if checker_def.is_some() {
+            return Err(BuildError::new(
+                &path.key("checker"),
+                format!("a checker cannot be combined with an image texture as `{key}`"),
+            ));
+        }
+        return Ok(Textured::Image(texture));
     }
-    if checker.is_some() {
-        return Err(BuildError::new(
-            &path.key("checker"),
-            format!("a checker cannot be combined with an image texture as `{key}`"),
-        ));
-    }
-    let unused = opt_spectrum(&None, 0.5, Role::Reflectance, ctx, &path.key(key))?;
-    Ok((texture, unused))
+    let s = opt_spectrum(def, default, Role::Reflectance, ctx, &at)?;
+    Ok(match checker(checker_def, ctx, &path.key("checker"))? {
+        Some(c) => Textured::Checker(Box::new((s, c))),
+        None => Textured::Constant(s),
+    })
 }
 
 pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result<Material> {
-    let r = Role::Reflectance;
     Ok(match m {
         MaterialDef::Diffuse {
             reflectance,
             checker: c,
-        } => {
-            let (texture, reflectance) = colour(reflectance, c, ctx, path, "reflectance")?;
-            Material::Diffuse(Diffuse {
-                reflectance,
-                checker: checker(c, ctx, &path.key("checker"))?,
-                texture,
-            })
-        }
+        } => Material::Diffuse(Diffuse {
+            reflectance: colour(reflectance, 0.5, c, ctx, (path, "reflectance"))?,
+        }),
         MaterialDef::Phong {
             diffuse,
             specular,
@@ -104,13 +100,13 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
             let k = |v: &Option<f64>, default: f64, key: &str| {
                 non_negative(v.unwrap_or(default), &path.key(key))
             };
-            let (texture, diffuse) = colour(diffuse, c, ctx, path, "diffuse")?;
+            let plain =
+                |def: &Option<SpectrumDef>, key: &str| colour(def, 1.0, &None, ctx, (path, key));
             Material::Phong(Phong {
-                diffuse,
-                texture,
-                specular: opt_spectrum(specular, 1.0, r, ctx, &path.key("specular"))?,
-                mirror: opt_spectrum(mirror, 1.0, r, ctx, &path.key("mirror"))?,
-                transmission: opt_spectrum(transmission, 1.0, r, ctx, &path.key("transmission"))?,
+                diffuse: colour(diffuse, 0.5, c, ctx, (path, "diffuse"))?,
+                specular: plain(specular, "specular")?,
+                mirror: plain(mirror, "mirror")?,
+                transmission: plain(transmission, "transmission")?,
                 ka: k(ka, 0.0, "ka")?,
                 kd: k(kd, 1.0, "kd")?,
                 ks: k(ks, 0.0, "ks")?,
@@ -121,11 +117,10 @@ pub(super) fn material(m: &MaterialDef, ctx: &Context, path: &KeyPath) -> Result
                     Some(n) => Some(index_of_refraction(*n, &path.key("ior"))?),
                     None => None,
                 },
-                checker: checker(c, ctx, &path.key("checker"))?,
             })
         }
         MaterialDef::Mirror { reflectance } => Material::Mirror(Mirror {
-            reflectance: opt_spectrum(reflectance, 1.0, r, ctx, &path.key("reflectance"))?,
+            reflectance: colour(reflectance, 1.0, &None, ctx, (path, "reflectance"))?,
         }),
         MaterialDef::Dielectric {
             ior,

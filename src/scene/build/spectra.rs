@@ -95,8 +95,9 @@ pub(super) fn spectrum(
             SpectrumTable::Image { .. } => {
                 return Err(BuildError::new(
                     &path.key("type"),
-                    "an image texture is taken only as a diffuse colour: the `reflectance` \
-                     of a `diffuse` material or the `diffuse` of a `phong` one",
+                    "an image texture is taken only as a material's colour: the \
+                     `reflectance` of a `diffuse` or `mirror` material, or the `diffuse`, \
+                     `specular`, `mirror` or `transmission` of a `phong` one",
                 ))
             }
             SpectrumTable::Blackbody {

@@ -25,8 +25,8 @@ enum Picture {
     Spectral(SpectralImage),
 }
 
-/// The image texture of a diffuse colour key, if the key holds one.
-pub(super) fn diffuse_texture(
+/// The image texture of a colour key, if the key holds one.
+pub(super) fn image_texture(
     def: &Option<SpectrumDef>,
     ctx: &Context,
     path: &KeyPath,
@@ -229,7 +229,7 @@ mod tests {
 
     fn load(dir: &Path, file: &str) -> Result<Option<Arc<ImageTexture>>> {
         let ctx = Context { base_dir: dir };
-        diffuse_texture(&image_def(file), &ctx, &KeyPath::root().key("reflectance"))
+        image_texture(&image_def(file), &ctx, &KeyPath::root().key("reflectance"))
     }
 
     fn wl() -> SampledWavelengths {

@@ -134,7 +134,7 @@ pub enum SpectrumTable {
         scale: Option<f64>,
     },
     /// `{ type = "image", path = "wood.png" }`: an image texture, for a
-    /// diffuse colour only (`material::texture`).
+    /// material's colour keys only (`material::texture`).
     Image {
         /// A PNG (8 or 16 bit, sRGB), an OpenEXR (linear RGB) or a
         /// spectral OpenEXR (reflectance channels `T.<λ>`, Fichet et al.

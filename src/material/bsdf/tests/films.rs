@@ -129,7 +129,7 @@ fn a_nearly_smooth_rough_film_splits_as_the_smooth_stack() {
             from_outside: outside,
             tir: (1.0 - theta.cos().powi(2)) > eta * eta,
             p_object: Vec3::ZERO,
-            uv: Vec2::ZERO,
+            tex: TexCoord::default(),
         };
         let expected = smooth.split(&interface, &wl);
         for i in 0..4 {
@@ -174,7 +174,7 @@ fn film_interface(theta: f32) -> Interface {
         from_outside: true,
         tir: false,
         p_object: Vec3::ZERO,
-        uv: Vec2::ZERO,
+        tex: TexCoord::default(),
     }
 }
 

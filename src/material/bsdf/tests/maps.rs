@@ -149,7 +149,7 @@ fn a_roughness_map_of_one_value_is_that_roughness_bit_for_bit() {
                     from_outside: true,
                     tir: false,
                     p_object: Vec3::ZERO,
-                    uv,
+                    tex: TexCoord::at(uv),
                 };
                 m.split(&i, &wl)
             };
@@ -230,7 +230,7 @@ fn normal_at(uv: Vec2, n_t: f32) -> Interface {
         from_outside: true,
         tir: false,
         p_object: Vec3::ZERO,
-        uv,
+        tex: TexCoord::at(uv),
     }
 }
 
