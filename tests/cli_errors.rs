@@ -1794,6 +1794,45 @@ fn a_missing_image_texture() {
 }
 
 #[test]
+fn a_missing_image_texture_on_a_mirror() {
+    // Every colour key reads its picture as the diffuse colour does, and a
+    // bad one is the same exit-2 error at its own key
+    let dir = TestDir::new("missing-mirror-texture");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[materials.glass]\ntype = \"mirror\"\n\
+             reflectance = { type = \"image\", path = \"tarnish.png\" }",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:22:40",
+        "materials.glass.reflectance.path",
+        &["tarnish.png: no such image file"],
+    );
+}
+
+#[test]
+fn an_image_texture_of_the_wrong_type_as_a_specular_colour() {
+    let dir = TestDir::new("jpeg-specular-texture");
+    dir.write("shine.jpg", "jpeg");
+    dir.write(
+        "scene.toml",
+        &scene_with(
+            "[materials.plastic]\ntype = \"phong\"\n\
+             specular = { type = \"image\", path = \"shine.jpg\" }",
+        ),
+    );
+    scene_error(
+        &dir.render(&[]),
+        "scene.toml:22:37",
+        "materials.plastic.specular.path",
+        &["shine.jpg", "valid: .png (sRGB) or .exr (linear)"],
+    );
+}
+
+#[test]
 fn an_image_texture_as_an_emission() {
     let dir = TestDir::new("texture-emission");
     dir.write("glow.png", "not read");
