@@ -130,6 +130,21 @@ be said to make them the same:
   Mitsuba's and orange's blue 2.1 % (noise ±0.03 %); the other two patches
   within 0.3 %, and the background within noise. The 8×8 blocks see it
   (1.55 over the image: 2.36 on the card, 1.09 on the background).
+- Normal and bump maps ("bump-card", "normal-card"): the hammered relief
+  of scenes/textures/make_hammered.py once over the 2 m card (`RELIEF`),
+  rough copper (GGX α 0.1) under the studio map, seen from a little above
+  its normal: newton's `bump_map` (`height_m` 0.024, white) against
+  Mitsuba's `bumpmap` (`scale` 0.024, a raw bitmap), and newton's
+  `normal_map` against Mitsuba's `normalmap` (a raw bitmap of the same
+  relief's normals). Both compute a bump map's normal alike (the tangents
+  tilted by the exact gradient of the bilinear blend), read a normal map
+  linearly with x along ∂p/∂u and green towards the picture's top (here
+  +y on the card, with the same `to_uv` flip as the chart's), and drop a
+  sampled direction that the tilted and the geometric normal put on
+  different sides. They differ where the view falls behind a tilted
+  normal: Mitsuba mirrors the tilt (`flip_invalid_normals`), newton turns
+  the normal towards the geometric one (Keller et al. 2017); at the card's
+  tilts (at most about 11°) and this view neither happens.
 - Depth: both count path segments (`max_depth` 1 sees only emitters).
 - The path tracer: newton's `[render.path]` is set to Mitsuba's algorithm,
   one shadow ray per vertex to an emitter (the lamp or the sky) chosen
@@ -222,6 +237,8 @@ class Scene:
     card: dict | None = None  # {"half", "crop"}: the textured card (`CARD`)
     camera: dict | None = None  # CAMERA unless said
     floor: bool = True  # the checkerboard floor
+    relief: dict | None = None  # {"kind", "path", "height_m"}: the card is
+    # rough copper with this normal ("normal") or bump ("bump") map
 
     @property
     def one_emitter(self) -> bool:
@@ -246,6 +263,15 @@ CAMERA = dict(position=[0.0, 1.2, 4.5], look_at=[0.0, 0.6, 0.0], fov_deg=40.0)
 CARD = dict(path=ROOT / "scenes/textures/colorchecker.png", half=1.0,
             crop=(0.0, 0.5, 1.0 / 3.0, 1.0))
 CARD_CAMERA = dict(position=[0.0, 0.0, 3.4], look_at=[0.0, 0.0, 0.0], fov_deg=40.0)
+# The hammered relief (scenes/textures/make_hammered.py) once over the
+# whole card: as heights up to 0.024 m at white (the script's normal map is
+# of a relief 0.012 of its tile's width high: 0.024 m over the 2 m card),
+# and as that normal map; on rough copper, seen from a little above
+RELIEF_CARD = dict(CARD, crop=(0.0, 0.0, 1.0, 1.0))
+RELIEF_ALPHA = 0.1
+BUMP = dict(kind="bump", path=ROOT / "scenes/textures/hammered-height.png", height_m=0.024)
+NORMALS = dict(kind="normal", path=ROOT / "scenes/textures/hammered-normal.png")
+RELIEF_CAMERA = dict(position=[0.0, 0.9, 3.3], look_at=[0.0, 0.0, 0.0], fov_deg=40.0)
 LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
 POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
 FLOOR = dict(even=0.7, odd=0.2, size=0.5, near=50.0, far=1.0e4, far_drop=1e-3)
@@ -301,6 +327,13 @@ def scenes(mesh_path: Path) -> list[Scene]:
         # the texture's reflectance under D65
         Scene("textured-chart", "path", 16, 16, sphere_light=False, background=1.0,
               card=CARD, camera=CARD_CAMERA, floor=False),
+        # Normal and bump maps: the hammered relief on a rough copper card
+        Scene("bump-card", "path", 16, 16, sphere_light=False, background=0.0,
+              envmap=STUDIO, card=RELIEF_CARD, relief=BUMP, camera=RELIEF_CAMERA,
+              floor=False),
+        Scene("normal-card", "path", 16, 16, sphere_light=False, background=0.0,
+              envmap=STUDIO, card=RELIEF_CARD, relief=NORMALS, camera=RELIEF_CAMERA,
+              floor=False),
     ]
 
 
@@ -376,7 +409,9 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
             out += [f"[materials.{name}]", 'type = "conductor"', f'metal = "{metal}"']
             if alpha > 0:
                 out += [f"roughness = {alpha}"]
-    if sc.card:
+    if sc.card and sc.relief:
+        out += relief_toml(sc.relief)
+    elif sc.card:
         out += ["[materials.chart]", 'type = "diffuse"',
                 f'reflectance = {{ type = "image", path = "{sc.card["path"]}", wrap = "clamp" }}']
     if sc.sphere_light:
@@ -404,12 +439,22 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
                 f'shape = {{ type = "mesh", positions = [[{-h}, {-h}, 0.0], [{h}, {-h}, 0.0], '
                 f'[{h}, {h}, 0.0], [{-h}, {h}, 0.0]], indices = [0, 1, 2, 0, 2, 3], '
                 f'uvs = [[{u0}, {v0}], [{u1}, {v0}], [{u1}, {v1}], [{u0}, {v1}]] }}',
-                'material = "chart"']
+                f'material = "{"relief" if sc.relief else "chart"}"']
     if sc.floor:
         out += ["[[objects]]",
                 'shape = { type = "plane", point = [0.0, 0.0, 0.0], normal = [0.0, 1.0, 0.0] }',
                 'material = "floor"']
     return "\n".join(out) + "\n"
+
+
+def relief_toml(relief: dict) -> list[str]:
+    """newton's rough copper card with the map `relief` (`BUMP`, `NORMALS`)."""
+    if relief["kind"] == "bump":
+        key = f'bump_map = {{ path = "{relief["path"]}", height_m = {relief["height_m"]} }}'
+    else:
+        key = f'normal_map = {{ path = "{relief["path"]}" }}'
+    return ["[materials.relief]", 'type = "conductor"', 'metal = "Cu"',
+            f"roughness = {RELIEF_ALPHA}", key]
 
 
 def grey_rows_map(spec: dict) -> None:
@@ -516,7 +561,8 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int,
         d["floor"] = floor(T, FLOOR["near"], 0.0, uniform)
         d["far-floor"] = floor(T, FLOOR["far"], -FLOOR["far_drop"], uniform)
     if sc.card:
-        d["card"] = card(T, sc.card)
+        d["card"] = card(T, sc.card, relief_bsdf(T, sc.relief, irregular, rough)
+                         if sc.relief else None)
     if sc.background > 0:
         d["sky"] = {"type": "constant", "radiance": d65(sc.background)}
     if sc.envmap:
@@ -566,7 +612,23 @@ def floor(T, half: float, y: float, uniform) -> dict:
     }
 
 
-def card(T, spec: dict) -> dict:
+def relief_bsdf(T, relief: dict, irregular, rough) -> dict:
+    """Mitsuba's rough copper with the map `relief`: a `bumpmap` of the
+    heights (`scale` the height of white) or a `normalmap`, each reading
+    its picture raw (linearly) and bilinearly, v flipped as the chart's."""
+    wl, n, k = metal_table("Cu")
+    base = rough({"type": "roughconductor", "distribution": "ggx", "alpha": RELIEF_ALPHA,
+                  "sample_visible": True, "eta": irregular(wl, n), "k": irregular(wl, k)})
+    texture = {"type": "bitmap", "filename": str(relief["path"]), "raw": True,
+               "filter_type": "bilinear",
+               "to_uv": T().translate([0.0, 1.0, 0.0]).scale([1.0, -1.0, 1.0])}
+    if relief["kind"] == "bump":
+        return {"type": "bumpmap", "height": texture, "scale": relief["height_m"],
+                "bsdf": base}
+    return {"type": "normalmap", "normalmap": texture, "bsdf": base}
+
+
+def card(T, spec: dict, bsdf: dict | None = None) -> dict:
     """The textured card `spec` (`CARD`) as a Mitsuba rectangle.
 
     The rectangle is [−1, 1]² in its own (x, y), facing +z, with uv
@@ -579,6 +641,8 @@ def card(T, spec: dict) -> dict:
     bilinearly.
     """
     h, (u0, v0, u1, v1) = spec["half"], spec["crop"]
+    if bsdf is not None:
+        return {"type": "rectangle", "to_world": T().scale([h, h, 1.0]), "bsdf": bsdf}
     return {
         "type": "rectangle",
         "to_world": T().scale([h, h, 1.0]),
