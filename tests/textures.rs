@@ -1,5 +1,7 @@
 //! Image textures through a render: the ColorChecker chart of
-//! scenes/colorchecker.toml, lit by D65 alone, comes out as the picture.
+//! scenes/colorchecker.toml, lit by D65 alone, comes out as the picture;
+//! a texture lies on every shape with texture coordinates; MIP maps keep a
+//! minified texture from aliasing.
 
 mod common;
 
@@ -70,6 +72,17 @@ fn a_chart_under_d65_renders_as_its_picture() {
 /// of a 1-spp render with a box filter of one pixel (each sample inside its
 /// pixel), its diffuse colour `colour` lit by an ambient D65 alone.
 fn card(colour: &str, pixels: u32) -> String {
+    let card = "{ type = \"mesh\", positions = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], \
+                [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]], indices = [0, 1, 2, 0, 2, 3], \
+                uvs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] }";
+    ambient_lit(card, colour, pixels)
+}
+
+/// The shape `shape` (TOML) seen from 8 m on +z across 1.8 m in `pixels` ×
+/// `pixels` at 1 spp (box filter of one pixel), its Phong colour `colour`
+/// lit by an ambient D65 alone (k_a = 1, k_d = 0): each pixel is ρ times
+/// D65, with no other light and no randomness but the wavelengths.
+fn ambient_lit(shape: &str, colour: &str, pixels: u32) -> String {
     let fov = 2.0 * (0.9f64 / 8.0).atan().to_degrees();
     format!(
         r#"
@@ -99,7 +112,7 @@ type = "ambient"
 spectrum = {{ type = "named", name = "D65" }}
 
 [[objects]]
-shape = {{ type = "mesh", positions = [[-1.0, -1.0, 0.0], [1.0, -1.0, 0.0], [1.0, 1.0, 0.0], [-1.0, 1.0, 0.0]], indices = [0, 1, 2, 0, 2, 3], uvs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] }}
+shape = {shape}
 material = "card"
 "#
     )
@@ -123,12 +136,18 @@ fn checkerboard_exr(tag: &str) -> std::path::PathBuf {
 /// random numbers depend only on its index), so the wavelength noise of a
 /// single sample cancels.
 fn seen(colour: &str, pixels: u32, dir: &Path) -> Vec<f64> {
-    let render = |colour: &str| {
-        let scene = parse_scene(&card(colour, pixels), "card.toml", dir).unwrap();
+    seen_on(&card(colour, pixels), &card("diffuse = 1.0", pixels), dir)
+}
+
+/// The reflectance each pixel's sample saw in the scene `toml`, against
+/// the same scene `white` with a white colour (NaN off the object).
+fn seen_on(toml: &str, white: &str, dir: &Path) -> Vec<f64> {
+    let render = |toml: &str| {
+        let scene = parse_scene(toml, "card.toml", dir).unwrap();
         common::render_rgb(&scene)
     };
-    let white = render("diffuse = 1.0");
-    render(colour)
+    let white = render(white);
+    render(toml)
         .iter()
         .zip(&white)
         .map(|(c, w)| c.y / w.y)
@@ -176,4 +195,64 @@ fn a_magnified_checkerboard_keeps_its_texels() {
         .fold((1.0f64, 0.0f64), |(l, h), &v| (l.min(v), h.max(v)));
     assert!(low > 0.1 - 1e-5 && high < 0.7 + 1e-5, "{low} … {high}");
     assert!(low < 0.15 && high > 0.65, "blurred: {low} … {high}");
+}
+
+#[test]
+fn a_texture_lies_on_every_shape_with_texture_coordinates() {
+    // Four texels 0.2, 0.2, 0.8, 0.8 repeating along u: between the
+    // centres of equal texels (a quarter of each period) the picture is
+    // exactly 0.2 or 0.8, elsewhere a blend. On each shape the pixels see
+    // only values in [0.2, 0.8], and a tenth at least see each end (the fit
+    // of a grey and the wavelengths' weights: 1e-3)
+    let dir = std::env::temp_dir().join(format!("newton-shapes-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    exr::prelude::write_rgb_file(dir.join("bands.exr"), 4, 1, |x, _| {
+        let v = if x < 2 { 0.2f32 } else { 0.8 };
+        (v, v, v)
+    })
+    .unwrap();
+    let quad = "{ type = \"mesh\", positions = [[-0.9, -0.9, 0.0], [0.9, -0.9, 0.0], \
+                [0.9, 0.9, 0.0], [-0.9, 0.9, 0.0]], indices = [0, 1, 2, 0, 2, 3], \
+                uvs = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]] }";
+    let shapes = [
+        (
+            "sphere",
+            "{ type = \"sphere\", center = [0, 0, 0], radius = 0.85 }",
+            "[4, 1]",
+        ),
+        (
+            "plane",
+            "{ type = \"plane\", point = [0, 0, 0], normal = [0, 0, 1] }",
+            "[1, 1]",
+        ),
+        (
+            "box",
+            "{ type = \"box\", min = [-0.8, -0.8, -0.8], max = [0.8, 0.8, 0.8] }",
+            "[1, 1]",
+        ),
+        ("mesh", quad, "[1, 1]"),
+    ];
+    for (name, shape, scale) in shapes {
+        let colour =
+            format!("diffuse = {{ type = \"image\", path = \"bands.exr\", uv_scale = {scale} }}");
+        let seen: Vec<f64> = seen_on(
+            &ambient_lit(shape, &colour, 48),
+            &ambient_lit(shape, "diffuse = 1.0", 48),
+            &dir,
+        )
+        .into_iter()
+        .filter(|r| r.is_finite())
+        .collect();
+        assert!(seen.len() > 500, "{name}: {} pixels on it", seen.len());
+        assert!(seen.iter().all(|r| (0.199..=0.801).contains(r)), "{name}");
+        let share = |v: f64| seen.iter().filter(|r| (*r - v).abs() < 1e-3).count() as f64;
+        let n = seen.len() as f64;
+        eprintln!("{name}: {n} pixels, {} at 0.2, {} at 0.8", share(0.2), share(0.8));
+        assert!(
+            share(0.2) > 0.1 * n && share(0.8) > 0.1 * n,
+            "{name}: {} {}",
+            share(0.2),
+            share(0.8)
+        );
+    }
 }
