@@ -247,7 +247,11 @@ fn a_texture_lies_on_every_shape_with_texture_coordinates() {
         assert!(seen.iter().all(|r| (0.199..=0.801).contains(r)), "{name}");
         let share = |v: f64| seen.iter().filter(|r| (*r - v).abs() < 1e-3).count() as f64;
         let n = seen.len() as f64;
-        eprintln!("{name}: {n} pixels, {} at 0.2, {} at 0.8", share(0.2), share(0.8));
+        eprintln!(
+            "{name}: {n} pixels, {} at 0.2, {} at 0.8",
+            share(0.2),
+            share(0.8)
+        );
         assert!(
             share(0.2) > 0.1 * n && share(0.8) > 0.1 * n,
             "{name}: {} {}",
