@@ -4,7 +4,9 @@
 //!
 //! - At an interface: [`reflect`](mod@reflect), [`refract`](mod@refract),
 //!   [`fresnel`] (dielectric and conductor, s and p, Schlick), [`thin_film`]
-//!   (films and multilayers), with the [`complex`] arithmetic they share.
+//!   (films and multilayers), with the [`complex`] arithmetic they share;
+//!   [`mueller`] (polarised light: Stokes vectors, Mueller matrices, their
+//!   frames, and the matrices of interfaces, metals and films).
 //! - In a medium: [`dispersion`] (n(λ) laws and the named glasses),
 //!   [`beer`] (Beer–Lambert absorption).
 //! - Along curved rays: [`gradient`] (the ray equation in a graded index),
@@ -21,6 +23,7 @@ pub mod complex;
 pub mod dispersion;
 pub mod fresnel;
 pub mod gradient;
+pub mod mueller;
 pub mod reflect;
 pub mod refract;
 pub mod schwarzschild;
