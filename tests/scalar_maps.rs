@@ -379,7 +379,7 @@ fn a_normal_map_names_its_missing_or_colourless_image() {
         &render(&dir),
         "14:23",
         "materials.m.normal_map.path",
-        &["grey.png: a normal map needs red, green and blue channels (x, y, z)"],
+        &["grey.png: a grey image; a normal map needs red, green and blue channels (x, y, z)"],
     );
     let dir = folder(
         "normal-key",

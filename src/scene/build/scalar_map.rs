@@ -151,7 +151,7 @@ pub(super) fn rgb_maps(
         return Err(BuildError::new(
             &path.key("path"),
             format!(
-                "{}: a normal map needs red, green and blue channels (x, y, z);                  this image has none",
+                "{}: a grey image; a normal map needs red, green and blue channels (x, y, z)",
                 file.display()
             ),
         ));
