@@ -313,11 +313,13 @@ fn info_describes_the_file() {
         assert!(info.contains(line), "no {line:?} in\n{info}");
     }
 
+    // S1–S3 are read beside S0 (tests/spectral_exr_stokes.rs for their values)
     let info = read_fixture("polarised.exr").info();
     assert!(
-        info.contains("not read: S1 (6 channels), S2 (6 channels), S3 (6 channels)"),
+        info.contains("polarisation: S1, S2, S3 (6 channels each), polarisationHandedness = right"),
         "{info}"
     );
+    assert!(!info.contains("not read"), "{info}");
     assert!(info.contains("  polarisationHandedness = right"), "{info}");
     let info = read_fixture("reflective.exr").info();
     assert!(

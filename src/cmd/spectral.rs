@@ -5,6 +5,7 @@
 use clap::{Subcommand, ValueEnum};
 use newton::film::spectral_exr::{read_spectral_exr, Illuminant, SpectralExrError};
 use newton::spectrum::Observer;
+use newton::util::atomic::Staged;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
@@ -19,7 +20,8 @@ pub enum SpectralCommand {
         /// The spectral EXR file.
         file: PathBuf,
     },
-    /// The spectrum at pixel (X, Y) as CSV (`wavelength_nm,value`).
+    /// The spectrum at pixel (X, Y) as CSV (`wavelength_nm,value`; for a
+    /// polarised file `wavelength_nm,S0,S1,S2,S3`).
     Pixel {
         /// The spectral EXR file.
         file: PathBuf,
@@ -30,13 +32,27 @@ pub enum SpectralCommand {
         #[arg(allow_negative_numbers = true)]
         y: u64,
     },
-    /// Integrate every pixel's spectrum to colour and write an sRGB PNG.
+    /// Integrate every pixel's spectrum to colour and write an sRGB PNG; for
+    /// a polarised file (S1–S3 channels), degree- and angle-of-linear-
+    /// polarisation pictures too. At least one of -o, --dolp, --aolp.
     ToPng {
         /// The spectral EXR file.
         file: PathBuf,
         /// PNG output (8-bit sRGB).
         #[arg(short, long)]
-        output: PathBuf,
+        output: Option<PathBuf>,
+        /// PNG of the degree of linear polarisation of the luminance (S0, S1,
+        /// S2 integrated with the observer's ȳ): 8-bit grey, linear (no sRGB
+        /// curve), 0 black to 1 white. Polarised files only.
+        #[arg(long, value_name = "PNG")]
+        dolp: Option<PathBuf>,
+        /// PNG of the angle of linear polarisation, ½ atan2(S2, S1) from the
+        /// image's right towards up, in false colour as polarisation cameras
+        /// show it: hue = 2 × AoLP (0° red, +45° chartreuse, ±90° cyan,
+        /// −45° violet), saturation 1, value = DoLP (unpolarised is black).
+        /// Polarised files only.
+        #[arg(long, value_name = "PNG")]
+        aolp: Option<PathBuf>,
         /// What lights a reflective (T) image: E or D65 (default D65). An
         /// emissive (S0) image is radiance and takes no illuminant (or E).
         #[arg(long, value_enum, ignore_case = true)]
@@ -99,6 +115,8 @@ pub fn run(cmd: SpectralCommand) -> Result<(), Failure> {
         SpectralCommand::ToPng {
             file,
             output,
+            dolp,
+            aolp,
             illuminant,
             observer,
             exposure,
@@ -108,8 +126,18 @@ pub fn run(cmd: SpectralCommand) -> Result<(), Failure> {
                     "--exposure: must be a finite number of stops, got {exposure}"
                 )));
             }
-            let target = check_output("-o", &output, "png")?;
-            check_distinct(&[("-o", &output, target)], Some(("the input", &file)))?;
+            let mut outputs = Vec::new();
+            for (flag, path) in [("-o", &output), ("--dolp", &dolp), ("--aolp", &aolp)] {
+                if let Some(path) = path {
+                    outputs.push((flag, path.as_path(), check_output(flag, path, "png")?));
+                }
+            }
+            if outputs.is_empty() {
+                return Err(Failure::usage(
+                    "to-png: nothing to write; give -o PNG, --dolp PNG or --aolp PNG",
+                ));
+            }
+            check_distinct(&outputs, Some(("the input", &file)))?;
             let image = read(&file)?;
             let illuminant = illuminant.map(|i| match i {
                 IlluminantArg::E => Illuminant::E,
@@ -119,12 +147,35 @@ pub fn run(cmd: SpectralCommand) -> Result<(), Failure> {
                 ObserverArg::O1931 => Observer::Cie1931,
                 ObserverArg::O1964 => Observer::Cie1964,
             };
-            image
-                .write_png(&output, illuminant, observer, exposure)
-                .map_err(|e| match e {
-                    SpectralExrError::Write(_) => Failure::runtime(e),
-                    other => Failure::usage(other),
-                })?;
+            let failure = |e: SpectralExrError| match e {
+                SpectralExrError::Write(_) => Failure::runtime(e),
+                other => Failure::usage(other),
+            };
+            // Refuse before writing anything
+            if let Some(flag) = [("--dolp", &dolp), ("--aolp", &aolp)]
+                .into_iter()
+                .find_map(|(flag, p)| p.is_some().then_some(flag))
+            {
+                image
+                    .check_polarised()
+                    .map_err(|e| Failure::usage(format!("{flag}: {e}")))?;
+            }
+            // Stage every output, then put them in place together
+            let mut staged = Vec::new();
+            if let Some(path) = &output {
+                staged.push(
+                    image
+                        .stage_png(path, illuminant, observer, exposure)
+                        .map_err(failure)?,
+                );
+            }
+            if let Some(path) = &dolp {
+                staged.push(image.stage_dolp_png(path, observer).map_err(failure)?);
+            }
+            if let Some(path) = &aolp {
+                staged.push(image.stage_aolp_png(path, observer).map_err(failure)?);
+            }
+            Staged::commit_all(staged).map_err(Failure::runtime)?;
         }
     }
     Ok(())

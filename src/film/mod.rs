@@ -32,7 +32,7 @@ pub use error::FilmError;
 pub use exr::{spectral_channel_name, stage_exr, stage_spectral_exr, write_exr};
 pub use film::{check_film_memory, film_bytes_per_pixel, Film, MAX_FILM_BYTES};
 pub use pixel::{sanitize, PixelSum, MAX_EMISSION};
-pub use png::{encode_srgb8, stage_png, to_srgb8, write_png};
+pub use png::{encode_srgb8, stage_png, stage_png8, to_srgb8, write_png, Png8};
 pub use spectral::{SpectralBins, SpectralFilm, SpectralTile};
 pub use tile::{Tile, TileRect};
 

@@ -67,9 +67,45 @@ pub fn stage_png(
 ) -> Result<Staged, FilmError> {
     check_image_size(width, height, linear_srgb.len())?;
     let bytes = to_srgb8(linear_srgb, exposure_stops)?;
+    stage_png8(path, width, height, &bytes, Png8::Rgb)
+}
+
+/// The pixel layout of an 8-bit PNG written from code values ([`stage_png8`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Png8 {
+    /// One byte per pixel, grey.
+    Grey,
+    /// Three bytes per pixel, R, G, B.
+    Rgb,
+}
+
+/// Stages an 8-bit PNG of code values as they are (no transfer curve, no
+/// exposure): `codes` row-major, one byte per pixel for [`Png8::Grey`], three
+/// for [`Png8::Rgb`]; written beside `path`, to be put in place by
+/// [`Staged::commit`] (see [`stage`]). Refuses a zero size or a buffer of
+/// another length than `width * height` pixels.
+pub fn stage_png8(
+    path: &Path,
+    width: u32,
+    height: u32,
+    codes: &[u8],
+    layout: Png8,
+) -> Result<Staged, FilmError> {
+    let (per_pixel, colour) = match layout {
+        Png8::Grey => (1, ExtendedColorType::L8),
+        Png8::Rgb => (3, ExtendedColorType::Rgb8),
+    };
+    if !codes.len().is_multiple_of(per_pixel) {
+        return Err(FilmError::BufferSize {
+            width,
+            height,
+            len: codes.len(),
+        });
+    }
+    check_image_size(width, height, codes.len() / per_pixel)?;
     stage(path, |w| {
         PngEncoder::new(w)
-            .write_image(&bytes, width, height, ExtendedColorType::Rgb8)
+            .write_image(codes, width, height, colour)
             .map_err(|e| match e {
                 ImageError::IoError(error) => FilmError::io(path, error),
                 other => FilmError::Encode {

@@ -8,7 +8,7 @@
 //! | channels | holds | read as |
 //! |---|---|---|
 //! | `S0.<λ>` | emissive spectrum: radiance, units in `emissiveUnits` | the spectra |
-//! | `S1.<λ>` … `S3.<λ>` | the other Stokes components (polarisation) | listed, not read |
+//! | `S1.<λ>` … `S3.<λ>` | the other Stokes components (polarisation) | beside `S0`, all three: the Stokes vector's spectra ([`polarisation`]); else listed, not read |
 //! | `T.<λ>` | reflectance (transmittance), unitless | the spectra if there is no `S0` |
 //! | `T.<λi>.<λo>` | bi-spectral re-radiation | listed, not read |
 //!
@@ -44,6 +44,7 @@ mod colour;
 mod describe;
 mod error;
 mod header;
+mod polarisation;
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -57,6 +58,8 @@ pub use channel_name::parse_wavelength_nm;
 use channel_name::{classify_channel, Group};
 pub use error::SpectralExrError;
 use header::{corrupt, exr_error, same_wavelength, unsupported};
+pub use polarisation::{aolp_rgb8, dolp_grey8, Handedness, LinearPolarisation};
+use polarisation::{choose_stokes, StokesChoice};
 
 /// The layout version this reader implements (`spectralLayoutVersion`); any
 /// 1.x is read.
@@ -108,6 +111,15 @@ pub struct SpectralImage {
     wavelengths_nm: Vec<f64>,
     channel_names: Vec<String>,
     bands: Vec<Vec<f32>>,
+    /// S1, S2, S3 at the wavelengths of `bands` (3 × n bands, S1's first),
+    /// or empty: the file is not read as polarised.
+    stokes: Vec<Vec<f32>>,
+    /// How S3 was read, for a polarised image.
+    handedness: Option<Handedness>,
+    /// The `polarisationHandedness` attribute as found (text), if any.
+    handedness_attribute: Option<String>,
+    /// Why present S1–S3 channels were not read, if they were not.
+    stokes_note: Option<String>,
     layout_version: Option<String>,
     emissive_units: Option<String>,
     unread_groups: Vec<(String, usize)>,
@@ -130,6 +142,9 @@ struct Choice<'a> {
     kind: SpectralKind,
     /// The spectra's channels, by increasing wavelength.
     primary: Vec<&'a Found>,
+    /// The S1, S2, S3 groups present, each by increasing wavelength (at the
+    /// primary's wavelengths), not yet read nor listed as unread.
+    stokes_groups: Vec<(Group, Vec<&'a Found>)>,
     unread_groups: Vec<(String, usize)>,
 }
 
@@ -175,9 +190,20 @@ fn read_spectra(
     let Choice {
         kind,
         primary,
-        unread_groups,
+        stokes_groups,
+        mut unread_groups,
     } = choose_spectra(path, &found, &other_channels, want)?;
-    let (width, height) = check_size(path, &meta.headers, &found, &primary)?;
+    let spectral_part = &meta.headers[primary[0].layer];
+    let StokesChoice {
+        read: stokes_read,
+        handedness,
+        handedness_attribute,
+        unread: stokes_unread,
+        note: stokes_note,
+    } = choose_stokes(kind, stokes_groups, spectral_part);
+    unread_groups.splice(0..0, stokes_unread);
+    let read_count = primary.len() + stokes_read.len();
+    let (width, height) = check_size(path, &meta.headers, &found, &primary, read_count)?;
     let samples = u64::from(width) * u64::from(height) * primary.len() as u64;
     if samples > max_samples {
         return Err(SpectralExrError::TooManySamples {
@@ -188,15 +214,23 @@ fn read_spectra(
             limit: max_samples,
         });
     }
-    let spectral_part = &meta.headers[primary[0].layer];
     let layout_version = text_attribute(path, spectral_part, "spectralLayoutVersion")?;
     check_version(path, layout_version.as_deref())?;
     let emissive_units = text_attribute(path, spectral_part, "emissiveUnits")?;
     let attributes = header::list_attributes(spectral_part);
 
-    let bands = read_bands(path, &primary, width as usize * height as usize)?;
+    let wanted: Vec<&Found> = primary.iter().chain(&stokes_read).copied().collect();
+    let mut bands = read_bands(path, &wanted, width as usize * height as usize)?;
+    let mut stokes = bands.split_off(primary.len());
+    if handedness == Some(Handedness::Left) {
+        // S3 > 0 is left-handed in the file: newton's S3 > 0 is right-handed
+        for band in &mut stokes[2 * primary.len()..] {
+            band.iter_mut().for_each(|v| *v = -*v);
+        }
+    }
     let non_finite = bands
         .iter()
+        .chain(&stokes)
         .map(|b| b.iter().filter(|v| !v.is_finite()).count())
         .sum();
     other_channels.sort();
@@ -208,6 +242,10 @@ fn read_spectra(
         wavelengths_nm: primary.iter().map(|f| f.lambda_nm).collect(),
         channel_names: primary.iter().map(|f| f.name.clone()).collect(),
         bands,
+        stokes,
+        handedness,
+        handedness_attribute,
+        stokes_note,
         layout_version,
         emissive_units,
         unread_groups,
@@ -296,6 +334,7 @@ fn choose_spectra<'a>(
     header::check_duplicates(path, &primary)?;
 
     let mut unread_groups = Vec::new();
+    let mut stokes_groups = Vec::new();
     let others = [Group::Stokes(0), Group::Reflective]
         .into_iter()
         .filter(|&g| g != primary[0].group);
@@ -325,7 +364,10 @@ fn choose_spectra<'a>(
                 ),
             });
         }
-        unread_groups.push((g.name().to_string(), members.len()));
+        match g {
+            Group::Stokes(1..=3) => stokes_groups.push((g, members)),
+            _ => unread_groups.push((g.name().to_string(), members.len())),
+        }
     }
     let bi_spectral = found
         .iter()
@@ -337,17 +379,20 @@ fn choose_spectra<'a>(
     Ok(Choice {
         kind,
         primary,
+        stokes_groups,
         unread_groups,
     })
 }
 
 /// The image size: every spectral channel's part must have the same, the
-/// samples must fit in memory, and there must be a pixel.
+/// samples of the file and of the `read_count` bands kept as f32 must fit in
+/// memory, and there must be a pixel.
 fn check_size(
     path: &Path,
     headers: &[Header],
     found: &[Found],
     primary: &[&Found],
+    read_count: usize,
 ) -> Result<(u32, u32), SpectralExrError> {
     let size_of = |f: &Found| headers[f.layer].layer_size;
     let size = size_of(primary[0]);
@@ -365,7 +410,7 @@ fn check_size(
             ),
         });
     }
-    header::check_memory(path, headers, size, primary.len())?;
+    header::check_memory(path, headers, size, read_count)?;
     let width = u32::try_from(size.x()).map_err(|_| unsupported(path, "a width over 2^32"))?;
     let height = u32::try_from(size.y()).map_err(|_| unsupported(path, "a height over 2^32"))?;
     if width == 0 || height == 0 {
@@ -412,7 +457,7 @@ fn check_version(path: &Path, version: Option<&str>) -> Result<(), SpectralExrEr
     }
 }
 
-/// Decodes the file and keeps the spectra's channels as f32 bands (f32
+/// Decodes the file and keeps the channels `primary` as f32 bands (f32
 /// channels moved, f16 widened exactly, u32 converted), in `primary`'s order.
 fn read_bands(
     path: &Path,
@@ -516,8 +561,9 @@ impl SpectralImage {
         self.emissive_units.as_deref()
     }
 
-    /// Spectral channel groups present but not read (`S1`–`S3`, `T` beside
-    /// `S0`, bi-spectral `T`), with their channel counts.
+    /// Spectral channel groups present but not read (`S1`–`S3` when not all
+    /// three are there or their handedness is unknown, `T` beside `S0`,
+    /// bi-spectral `T`), with their channel counts.
     pub fn unread_groups(&self) -> &[(String, usize)] {
         &self.unread_groups
     }

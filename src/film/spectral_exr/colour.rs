@@ -13,9 +13,10 @@ use std::path::Path;
 use glam::{DMat3, DVec3};
 
 use super::{Illuminant, SpectralExrError, SpectralImage, SpectralKind};
-use crate::film::write_png;
+use crate::film::{stage_png, write_png};
 use crate::spectrum::cie::{illuminant_table, Cmf, Observer, TABLE_LAMBDA_MIN_NM, TABLE_LEN};
 use crate::spectrum::color::xyz_to_srgb_matrix;
+use crate::util::atomic::Staged;
 
 impl SpectralImage {
     /// CIE XYZ of every pixel, row-major (module docs: the integration and
@@ -65,6 +66,26 @@ impl SpectralImage {
         Ok(())
     }
 
+    /// [`Self::write_png`] up to the commit: the PNG written beside `path`,
+    /// to be put in place by [`Staged::commit`] (with other outputs,
+    /// [`Staged::commit_all`]).
+    pub fn stage_png(
+        &self,
+        path: &Path,
+        illuminant: Option<Illuminant>,
+        observer: Observer,
+        exposure_stops: f32,
+    ) -> Result<Staged, SpectralExrError> {
+        let rgb = self.to_rgb(illuminant, observer)?;
+        Ok(stage_png(
+            path,
+            self.width,
+            self.height,
+            &rgb,
+            exposure_stops,
+        )?)
+    }
+
     fn illuminant(&self, asked: Option<Illuminant>) -> Result<Illuminant, SpectralExrError> {
         match (self.kind, asked) {
             (SpectralKind::Emissive, None | Some(Illuminant::E)) => Ok(Illuminant::E),
@@ -80,7 +101,7 @@ impl SpectralImage {
 
     /// Per band, the XYZ that a value of 1 in it adds: the integral on the
     /// 1 nm grid of its linear-interpolation hat times S cmf, over Σ S ȳ.
-    fn xyz_weights(&self, illuminant: Illuminant, observer: Observer) -> Vec<[f64; 3]> {
+    pub(super) fn xyz_weights(&self, illuminant: Illuminant, observer: Observer) -> Vec<[f64; 3]> {
         let cmf = Cmf::get(observer);
         let s = illuminant_table(illuminant.name())
             .expect("E and D65 are embedded illuminants (spectrum::cie tests)");

@@ -3,7 +3,8 @@
 
 use std::fmt::Write as _;
 
-use super::{SpectralExrError, SpectralImage, SpectralKind, SPECTRAL_LAYOUT_VERSION};
+use super::{Handedness, SpectralExrError, SpectralImage, SpectralKind, SPECTRAL_LAYOUT_VERSION};
+use crate::spectrum::Observer;
 
 impl SpectralImage {
     /// A description for `newton spectral info`: file, size, spectra, channel
@@ -35,6 +36,7 @@ impl SpectralImage {
             }
             (None, SpectralKind::Reflective) => {}
         }
+        self.describe_polarisation(&mut s);
         if !self.unread_groups.is_empty() {
             let groups: Vec<String> = self
                 .unread_groups
@@ -61,7 +63,9 @@ impl SpectralImage {
     /// The spectrum of pixel (x, y) as CSV: a `wavelength_nm,value` header,
     /// then one line per wavelength, ascending; both numbers in the shortest
     /// form that reads back to the same f64 / f32 (the format of spectrum
-    /// files, `{ type = "file" }`).
+    /// files, `{ type = "file" }`). For a polarised image the header is
+    /// `wavelength_nm,S0,S1,S2,S3` and each line has the four Stokes
+    /// components (S3 in newton's convention, [`Self::stokes_band`]).
     pub fn pixel_csv(&self, x: u64, y: u64) -> Result<String, SpectralExrError> {
         let out_of_range = || SpectralExrError::PixelOutOfRange {
             path: self.path.clone(),
@@ -73,11 +77,55 @@ impl SpectralImage {
         let x32 = u32::try_from(x).map_err(|_| out_of_range())?;
         let y32 = u32::try_from(y).map_err(|_| out_of_range())?;
         let values = self.spectrum(x32, y32).ok_or_else(out_of_range)?;
+        if let Some(stokes) = self.stokes_spectra(x32, y32) {
+            let mut s = String::from("wavelength_nm,S0,S1,S2,S3\n");
+            for (lambda, [s0, s1, s2, s3]) in self.wavelengths_nm.iter().zip(stokes) {
+                let _ = writeln!(s, "{lambda},{s0},{s1},{s2},{s3}");
+            }
+            return Ok(s);
+        }
         let mut s = String::from("wavelength_nm,value\n");
         for (lambda, v) in self.wavelengths_nm.iter().zip(values) {
             let _ = writeln!(s, "{lambda},{v}");
         }
         Ok(s)
+    }
+
+    /// The `polarisation:` lines of [`Self::info`]: the Stokes components
+    /// read and their handedness, and the mean DoLP of the luminance; or why
+    /// present S1–S3 channels were not read.
+    fn describe_polarisation(&self, s: &mut String) {
+        let handedness = match (&self.handedness_attribute, self.handedness) {
+            (None, _) => "polarisationHandedness absent (read as right)".to_string(),
+            (Some(v), Some(Handedness::Left)) => format!(
+                "polarisationHandedness = {v} (S3 read with its sign flipped, S3 > 0 \
+                 right-handed)"
+            ),
+            (Some(v), _) => format!("polarisationHandedness = {v}"),
+        };
+        if self.is_polarised() {
+            let n = self.wavelengths_nm.len();
+            let _ = writeln!(
+                s,
+                "polarisation: S1, S2, S3 ({n} channels each), {handedness}"
+            );
+            if let Some((mean, count)) = self.mean_dolp(Observer::Cie1931) {
+                let _ = writeln!(
+                    s,
+                    "mean DoLP of the luminance (CIE 1931 ȳ): {mean:.4} over {count} of {} \
+                     pixels (those with S0 > 0)",
+                    self.width as u64 * self.height as u64
+                );
+            }
+        } else if let Some(note) = &self.stokes_note {
+            let _ = match &self.handedness_attribute {
+                Some(v) if !note.starts_with("polarisationHandedness") => writeln!(
+                    s,
+                    "polarisation: not read, {note} (polarisationHandedness = {v})"
+                ),
+                _ => writeln!(s, "polarisation: not read, {note}"),
+            };
+        }
     }
 
     fn describe_wavelengths(&self) -> String {

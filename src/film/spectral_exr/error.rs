@@ -177,6 +177,18 @@ pub enum SpectralExrError {
         /// The illuminant asked for.
         illuminant: Illuminant,
     },
+    /// DoLP or AoLP asked of an image without S1–S3 read.
+    #[error(
+        "{} has no S1–S3 channels (the Stokes components of polarised light), which the \
+         degree and angle of linear polarisation need{note}", path.display()
+    )]
+    NotPolarised {
+        /// The file.
+        path: PathBuf,
+        /// Why present S1–S3 channels were not read, e.g. `"; its S1–S3
+        /// channels are not read: no S3: …"`, or empty.
+        note: String,
+    },
     /// The image could not be written (the message names the target).
     #[error(transparent)]
     Write(#[from] FilmError),

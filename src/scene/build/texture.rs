@@ -22,7 +22,7 @@ enum Picture {
     /// Width, height and the colours, row-major from the top.
     Rgb(usize, usize, Vec<[f32; 3]>),
     /// The `T` channels of a spectral OpenEXR.
-    Spectral(SpectralImage),
+    Spectral(Box<SpectralImage>),
 }
 
 /// The image texture of a colour key, if the key holds one.
@@ -111,7 +111,7 @@ fn read_image(file: &Path, key: &KeyPath) -> Result<Picture> {
         Some("png") => read_png(file).map_err(fail),
         Some("exr") if has_spectral_channels(file) => {
             read_reflectance_exr(file, MAX_SPECTRAL_SAMPLES)
-                .map(Picture::Spectral)
+                .map(|image| Picture::Spectral(Box::new(image)))
                 .map_err(|e| BuildError::new(key, e.to_string()))
         }
         Some("exr") => read_exr(file).map_err(fail),
