@@ -1,6 +1,7 @@
 //! `newton spectral`: reading spectral OpenEXR files (Fichet et al. 2021
-//! layout): their description, one pixel's spectrum as CSV, and the image
-//! integrated to colour as a PNG.
+//! layout): their description, one pixel's spectrum (or Stokes spectra) as
+//! CSV, and the image integrated to colour as a PNG, with the degree and
+//! angle of linear polarisation of polarised files (docs/spectral-exr.md).
 
 use clap::{Subcommand, ValueEnum};
 use newton::film::spectral_exr::{read_spectral_exr, Illuminant, SpectralExrError};
@@ -33,8 +34,8 @@ pub enum SpectralCommand {
         y: u64,
     },
     /// Integrate every pixel's spectrum to colour and write an sRGB PNG; for
-    /// a polarised file (S1–S3 channels), degree- and angle-of-linear-
-    /// polarisation pictures too. At least one of -o, --dolp, --aolp.
+    /// a polarised file (S1–S3 channels), pictures of its degree and angle
+    /// of linear polarisation too. At least one of -o, --dolp, --aolp.
     ToPng {
         /// The spectral EXR file.
         file: PathBuf,
