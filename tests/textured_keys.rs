@@ -14,6 +14,18 @@ use glam::DVec3;
 use newton::scene::{parse_scene, Scene};
 use std::path::{Path, PathBuf};
 
+/// A diffuse wall 1 m behind the sheets and cards of these tests, lit by
+/// the lights each test adds.
+const WALL: &str = r#"
+[materials.wall]
+type = "diffuse"
+reflectance = 0.7
+
+[[objects]]
+shape = { type = "mesh", positions = [[-3.0, -3.0, -1.0], [3.0, -3.0, -1.0], [3.0, 3.0, -1.0], [-3.0, 3.0, -1.0]], indices = [0, 1, 2, 0, 2, 3] }
+material = "wall"
+"#;
+
 /// Linear sRGB of the two texture colours: left (u < ½) and right.
 const LEFT: [f32; 3] = [0.8, 0.25, 0.1];
 const RIGHT: [f32; 3] = [0.1, 0.45, 0.9];
@@ -233,20 +245,15 @@ fn a_shadow_through_a_sheet_of_two_colours_takes_each() {
     // that colour; a shadow ray reading the sheet elsewhere misses one half
     let material =
         |colour: &str| format!("type = \"phong\"\nkd = 0.0\nkt = 1.0\ntransmission = {colour}");
-    let extra = r#"
-[materials.wall]
-type = "diffuse"
-reflectance = 0.7
-
-[[objects]]
-shape = { type = "mesh", positions = [[-3.0, -3.0, -1.0], [3.0, -3.0, -1.0], [3.0, 3.0, -1.0], [-3.0, 3.0, -1.0]], indices = [0, 1, 2, 0, 2, 3] }
-material = "wall"
-
+    let extra = &format!(
+        "{WALL}{}",
+        r#"
 [[lights]]
 type = "point"
 position = [0.0, 0.0, 5.0]
 spectrum = { type = "named", name = "D65", scale = 30.0 }
-"#;
+"#
+    );
     let setup = Setup { render: "", extra };
     let [left, right] = halves_match_constants("shadow", material, setup);
     assert!(left.x > right.x && right.z > left.z, "{left} {right}");
@@ -322,15 +329,9 @@ fn a_one_colour_picture_on_every_key_renders_as_its_constant_colour() {
              shininess = 4.0\ndiffuse = {c}\nspecular = {c}\nmirror = {c}\ntransmission = {c}"
         )
     };
-    let extra = r#"
-[materials.wall]
-type = "diffuse"
-reflectance = 0.7
-
-[[objects]]
-shape = { type = "mesh", positions = [[-3.0, -3.0, -1.0], [3.0, -3.0, -1.0], [3.0, 3.0, -1.0], [-3.0, 3.0, -1.0]], indices = [0, 1, 2, 0, 2, 3] }
-material = "wall"
-
+    let extra = &format!(
+        "{WALL}{}",
+        r#"
 [[lights]]
 type = "point"
 position = [0.3, 0.2, 5.0]
@@ -339,7 +340,8 @@ spectrum = { type = "named", name = "D65", scale = 30.0 }
 [[lights]]
 type = "ambient"
 spectrum = { type = "named", name = "D65", scale = 0.2 }
-"#;
+"#
+    );
     let setup = Setup {
         render: "[render.whitted]\nambient = \"always\"",
         extra,
