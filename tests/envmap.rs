@@ -288,12 +288,12 @@ fn bad_maps_are_refused_naming_the_file() {
         (
             "sun_elevation_deg = 30\nturbidity = 30\n",
             "background.turbidity",
-            "range 1–10",
+            "must be from 1 to 10 (the Hošek–Wilkie model's range), got 30",
         ),
         (
             "sun_elevation_deg = 30\nground_albedo = 2\n",
             "background.ground_albedo",
-            "range 0–1",
+            "must be from 0 to 1 (the Hošek–Wilkie model's range), got 2",
         ),
         (
             "sun_elevation_deg = 30\nsun_radius_deg = 0\n",

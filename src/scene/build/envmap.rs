@@ -47,34 +47,34 @@ pub(super) fn sky_model(b: &BackgroundDef, path: &KeyPath) -> Result<Background>
         let at = path.key(key);
         Ok((finite_f64(v.unwrap_or(default), &at)?, at))
     };
-    let (elevation, e_at) = number(Some(elevation), 0.0, "sun_elevation_deg")?;
-    if !(0.0..=90.0).contains(&elevation) {
-        return Err(BuildError::new(
-            &e_at,
-            format!(
-                "must be from 0 to 90 degrees (the Hošek–Wilkie model's range), got {elevation}"
-            ),
-        ));
-    }
-    let (turbidity, t_at) = number(b.turbidity, 3.0, "turbidity")?;
-    let (albedo, a_at) = number(b.ground_albedo, 0.3, "ground_albedo")?;
-    let (azimuth, z_at) = number(b.sun_azimuth_deg, 0.0, "sun_azimuth_deg")?;
-    // Each check names the key whose value it refuses
-    let key_of = |why: &str| {
-        [
-            ("elevation", &e_at),
-            ("turbidity", &t_at),
-            ("albedo", &a_at),
-            ("azimuth", &z_at),
-        ]
-        .into_iter()
-        .find(|(word, _)| why.contains(word))
-        .map_or_else(|| path.clone(), |(_, at)| at.clone())
+    // Each key checked against the model's range, so that the error names it
+    let within = |(v, at): (f64, KeyPath), (lo, hi): (f64, f64), what: &str| -> Result<f64> {
+        if (lo..=hi).contains(&v) {
+            Ok(v)
+        } else {
+            Err(BuildError::new(
+                &at,
+                format!(
+                    "must be from {lo} to {hi}{what} (the Hošek–Wilkie model's range), got {v}"
+                ),
+            ))
+        }
     };
-    let fail = |why: String| BuildError::new(&key_of(&why), why);
+    let elevation = within(
+        number(Some(elevation), 0.0, "sun_elevation_deg")?,
+        (0.0, 90.0),
+        " degrees",
+    )?;
+    let turbidity = within(number(b.turbidity, 3.0, "turbidity")?, (1.0, 10.0), "")?;
+    let albedo = within(
+        number(b.ground_albedo, 0.3, "ground_albedo")?,
+        (0.0, 1.0),
+        "",
+    )?;
+    let (azimuth, _) = number(b.sun_azimuth_deg, 0.0, "sun_azimuth_deg")?;
     let mut model = SkyModel::new(elevation.to_radians(), turbidity, albedo)
         .and_then(|m| m.with_sun_azimuth(azimuth.to_radians()))
-        .map_err(fail)?;
+        .map_err(|why| BuildError::new(path, why))?;
     if let Some(r) = b.sun_radius_deg {
         let at = path.key("sun_radius_deg");
         model = model
