@@ -385,3 +385,69 @@ fn caustics_and_the_path_tracer_are_not_combined() {
         "{e}"
     );
 }
+
+/// A diffuse floor (ρ = 0.5) under a point light of intensity D65 (Y = 1)
+/// 1 m above it, both inside an index-matched absorbing box (n = 1, σ_a =
+/// 0.5 /m) with the camera, which looks at the point below the light from
+/// 2.01 m away, by `integrator` (direct light only).
+fn absorbing_room(integrator: &str) -> Scene {
+    common::scene(&format!(
+        r#"
+        [render]
+        width = 16
+        height = 16
+        spp = 64
+        max_depth = 2
+        integrator = "{integrator}"
+        [camera]
+        type = "perspective"
+        position = [0, 2, 0.2]
+        look_at = [0, 0, 0]
+        fov_deg = 1
+        [materials.water]
+        type = "dielectric"
+        ior = 1.0
+        sigma_a_per_m = 0.5
+        [materials.floor]
+        type = "diffuse"
+        reflectance = 0.5
+        [[objects]]
+        shape = {{ type = "box", min = [-5, -1, -5], max = [5, 5, 5] }}
+        material = "water"
+        [[objects]]
+        shape = {{ type = "plane", point = [0, 0, 0], normal = [0, 1, 0] }}
+        material = "floor"
+        [[lights]]
+        type = "point"
+        position = [0, 1, 0]
+        spectrum = {{ type = "named", name = "D65" }}
+        "#
+    ))
+}
+
+#[test]
+fn a_shadow_ray_inside_an_absorbing_medium_is_dimmed_by_beer_lambert() {
+    // Where a pixel's ray meets the floor at q, L = ρ/π · I cos θ/d² ·
+    // exp(−σ_a d) · exp(−σ_a t): d from q to the light (cos θ = 1/d, the
+    // light 1 m up), t from the camera to q, Beer–Lambert on both segments;
+    // averaged over the pixels' centres (the filter's spread within a pixel
+    // changes the mean by ~1e-7 here, far below the noise)
+    let sigma = 0.5f64;
+    for integrator in ["path", "whitted"] {
+        let scene = absorbing_room(integrator);
+        let (w, h) = (scene.settings.width, scene.settings.height);
+        let mut sum = 0.0;
+        for i in 0..w * h {
+            let r = scene
+                .camera
+                .generate_ray((i % w) as f32 + 0.5, (i / w) as f32 + 0.5, w, h);
+            let (o, dir) = (r.origin.as_dvec3(), r.dir.as_dvec3());
+            let t = -o.y / dir.y;
+            let q = o + dir * t;
+            let d = (DVec3::Y - q).length();
+            sum += 0.5 / std::f64::consts::PI * (1.0 / d) / (d * d) * (-sigma * (d + t)).exp();
+        }
+        let expected = common::d65_rgb() * (sum / (w * h) as f64);
+        common::assert_mean(&common::render_rgb(&scene), expected, integrator);
+    }
+}

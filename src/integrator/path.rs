@@ -240,7 +240,10 @@ impl Vertex<'_> {
         let w = s.pdf.map_or(1.0, |q| {
             power_heuristic(q * selection, self.lobe_share * self.lobe_pdf(s.wi, wl))
         });
-        beta * f * s.li * (s.wi.dot(si.n).abs() * w / selection)
+        // Through the medium the shadow ray travels in, to the light
+        let sigma = si.sigma_a_towards(scene, s.wi, wl);
+        let li = s.li * beer_transmittance(sigma, s.distance);
+        beta * f * li * (s.wi.dot(si.n).abs() * w / selection)
     }
 
     /// The background's contribution to a path of throughput `beta`, as a
