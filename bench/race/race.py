@@ -107,6 +107,18 @@ be said to make them the same:
   black, so that s is the same everywhere and the two interpolations are
   one, and each row repeated 8 times, which shrinks the row offset
   eightfold (to 0.06 of a row of the original). There the two agree.
+- The Hošek–Wilkie sky ("sky-model"): newton's `[background] type =
+  "sky_model"` against Mitsuba's `sunsky` (`SKY`: the sun 30° high at
+  newton azimuth 45°, turbidity 3, albedo 0.3), lighting a grey and a rough
+  copper sphere on the floor. Mitsuba's sky is z up in its own frame:
+  `to_world` turns it by −90° about x, and `sun_direction` is in the world
+  frame. Both suns are the 2013 limb-darkened one (Mitsuba's `complex_sun`)
+  on the same disc, Mitsuba's default aperture (radius 0.2679°, newton's
+  `sun_radius_deg`); newton keeps the real Sun's irradiance on any disc
+  and Mitsuba that of its own default disc, so Mitsuba's `sun_scale` is
+  the ratio of the two discs' solid angles, (1 − cos 0.26648°)/(1 − cos
+  0.2679°). docs/sky-model.md has the other conventions, and the emitters'
+  radiance compared direction by direction (tests/fixtures/sky_model_mitsuba.csv).
 - The image texture ("textured-chart"): scenes/textures/colorchecker.png
   on a diffuse 2 m card (`CARD`, `card`), alone in a D65 background of
   radiance 1, so that each pixel of the card is the texture's reflectance
@@ -184,6 +196,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import re
 import statistics
@@ -234,6 +247,7 @@ class Scene:
     background: float = 0.05  # D65 scale; 0 = black
     whitted: bool = False
     envmap: dict | None = None  # {"path", "scale"}: the background instead
+    sky: dict | None = None  # `SKY`: the Hošek–Wilkie sky instead
     card: dict | None = None  # {"half", "crop"}: the textured card (`CARD`)
     camera: dict | None = None  # CAMERA unless said
     floor: bool = True  # the checkerboard floor
@@ -245,7 +259,8 @@ class Scene:
         """Lit by one emitter only, where newton's two light samplers are
         the same estimator."""
         return (self.sphere_light + self.point_light
-                + (self.background > 0 or self.envmap is not None)) == 1
+                + (self.background > 0 or self.envmap is not None
+                   or self.sky is not None)) == 1
 
 
 # Russian roulette from the fifth surface vertex on: Mitsuba's default,
@@ -272,6 +287,11 @@ RELIEF_ALPHA = 0.1
 BUMP = dict(kind="bump", path=ROOT / "scenes/textures/hammered-height.png", height_m=0.024)
 NORMALS = dict(kind="normal", path=ROOT / "scenes/textures/hammered-normal.png")
 RELIEF_CAMERA = dict(position=[0.0, 0.9, 3.3], look_at=[0.0, 0.0, 0.0], fov_deg=40.0)
+# The Hošek–Wilkie sky ("sky-model"): the sun 30° high, behind the camera
+# on its right, a clear day; newton's `sky_model` against Mitsuba's `sunsky`
+SKY = dict(elevation_deg=30.0, azimuth_deg=45.0, turbidity=3.0, albedo=0.3)
+REAL_SUN_RADIUS_DEG = 0.26648  # newton's default disc, the real Sun's
+SUNSKY_RADIUS_DEG = 0.5358 / 2  # Mitsuba's default sun_aperture, halved
 LAMP = dict(center=[1.5, 3.0, 1.5], radius=0.3, d65=10.0)
 POINT = dict(position=[1.5, 3.0, 1.5], d65=12.0)
 FLOOR = dict(even=0.7, odd=0.2, size=0.5, near=50.0, far=1.0e4, far_drop=1e-3)
@@ -327,6 +347,14 @@ def scenes(mesh_path: Path) -> list[Scene]:
         # the texture's reflectance under D65
         Scene("textured-chart", "path", 16, 16, sphere_light=False, background=1.0,
               card=CARD, camera=CARD_CAMERA, floor=False),
+        # The Hošek–Wilkie sky alone: a grey and a rough copper sphere on the
+        # floor, lit by the sky and its sun
+        Scene(
+            "sky-model", "path", 16, 16,
+            spheres=[("grey", [-0.65, 0.55, 0.0], 0.55),
+                     ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
+            sphere_light=False, background=0.0, sky=SKY,
+        ),
         # Normal and bump maps: the hammered relief on a rough copper card
         Scene("bump-card", "path", 16, 16, sphere_light=False, background=0.0,
               envmap=STUDIO, card=RELIEF_CARD, relief=BUMP, camera=RELIEF_CAMERA,
@@ -389,7 +417,7 @@ def newton_toml(sc: Scene, width: int, height: int, spp: int,
         "[camera]", 'type = "perspective"', f"position = {c['position']}",
         f"look_at = {c['look_at']}", f"fov_deg = {c['fov_deg']}",
         "[background]",
-        *(envmap_toml(sc.envmap) if sc.envmap else
+        *(sky_toml(sc.sky) if sc.sky else envmap_toml(sc.envmap) if sc.envmap else
           [f'spectrum = {{ type = "named", name = "D65", scale = {sc.background} }}']),
         "[materials.floor]", 'type = "diffuse"', f"reflectance = {FLOOR['even']}",
         f"checker = {{ reflectance = {FLOOR['odd']}, size = {FLOOR['size']} }}",
@@ -472,6 +500,36 @@ def grey_rows_map(spec: dict) -> None:
     # format's own signature is "#?RADIANCE"
     data = spec["path"].read_bytes()
     spec["path"].write_bytes(data.replace(b"#?RGBE", b"#?RADIANCE", 1))
+
+
+def sun_direction(sky: dict) -> list[float]:
+    """The unit direction towards the sun's centre in newton's frame (y up,
+    azimuth from +x towards +z)."""
+    e, a = math.radians(sky["elevation_deg"]), math.radians(sky["azimuth_deg"])
+    return [math.cos(e) * math.cos(a), math.sin(e), math.cos(e) * math.sin(a)]
+
+
+def sky_toml(sky: dict) -> list[str]:
+    """newton's `[background]` keys for the sky `sky` (`SKY`), its disc the
+    radius of Mitsuba's default aperture."""
+    return ['type = "sky_model"', f"sun_elevation_deg = {sky['elevation_deg']}",
+            f"sun_azimuth_deg = {sky['azimuth_deg']}", f"turbidity = {sky['turbidity']}",
+            f"ground_albedo = {sky['albedo']}", f"sun_radius_deg = {SUNSKY_RADIUS_DEG}"]
+
+
+def sunsky(T, sky: dict) -> dict:
+    """Mitsuba's `sunsky` for the sky `sky`: z up in its own frame, turned to
+    newton's y up by `to_world` (local (x, y, z) is newton's (x, z, −y));
+    `sun_direction` is in the world frame. The limb-darkened sun
+    (`complex_sun`) at Mitsuba's default aperture (radius 0.2679°, where it
+    scales nothing), times the ratio of the real Sun's solid angle to that
+    disc's: newton keeps the real Sun's irradiance whatever the disc
+    (docs/sky-model.md)."""
+    real, disc = math.radians(REAL_SUN_RADIUS_DEG), math.radians(SUNSKY_RADIUS_DEG)
+    return {"type": "sunsky", "to_world": T().rotate(axis=[1, 0, 0], angle=-90),
+            "sun_direction": sun_direction(sky), "turbidity": sky["turbidity"],
+            "albedo": sky["albedo"], "complex_sun": True,
+            "sun_scale": (1.0 - math.cos(real)) / (1.0 - math.cos(disc))}
 
 
 def envmap_toml(envmap: dict) -> list[str]:
@@ -565,6 +623,8 @@ def mitsuba_dict(mi, sc: Scene, width: int, height: int, spp: int,
                          if sc.relief else None)
     if sc.background > 0:
         d["sky"] = {"type": "constant", "radiance": d65(sc.background)}
+    if sc.sky:
+        d["sky"] = sunsky(T, sc.sky)
     if sc.envmap:
         d["sky"] = {"type": "envmap", "filename": str(sc.envmap["path"]),
                     "scale": sc.envmap["scale"]}
