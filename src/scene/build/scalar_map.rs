@@ -317,14 +317,7 @@ fn luminance([r, g, b]: &[Vec<f32>; 3]) -> Vec<f32> {
 /// A PNG's channels as stored values over their maximum, decoded from sRGB
 /// (but its alpha) with `encoding = "srgb"`.
 fn read_png(file: &Path, encoding: Option<EncodingDef>) -> std::result::Result<Channels, String> {
-    let reader = image::ImageReader::open(file).map_err(|e| format!("cannot read it: {e}"))?;
-    let picture = reader
-        .with_guessed_format()
-        .map_err(|e| format!("cannot read it: {e}"))?
-        .decode()
-        .map_err(|e| format!("not a readable PNG: {e}"))?;
-    let (width, height) = (picture.width() as usize, picture.height() as usize);
-    check_size(width, height, "a map")?;
+    let (picture, width, height) = texture::decode_png(file, "a map")?;
     let (has_colour, has_alpha) = (picture.color().has_color(), picture.color().has_alpha());
     let rgba = picture.to_rgba32f();
     let decode = |v: f32| match encoding {

@@ -133,8 +133,13 @@ fn has_spectral_channels(file: &Path) -> bool {
     })
 }
 
-/// A PNG's pixels, sRGB-decoded (IEC 61966-2-1).
-fn read_png(file: &Path) -> std::result::Result<Picture, String> {
+/// The decoded PNG `file` with its width and height, refused where it
+/// cannot be read or holds more texels than `what` (an image texture, a
+/// map) may have ([`check_size`]).
+pub(super) fn decode_png(
+    file: &Path,
+    what: &str,
+) -> std::result::Result<(image::DynamicImage, usize, usize), String> {
     let reader = image::ImageReader::open(file).map_err(|e| format!("cannot read it: {e}"))?;
     let picture = reader
         .with_guessed_format()
@@ -142,7 +147,13 @@ fn read_png(file: &Path) -> std::result::Result<Picture, String> {
         .decode()
         .map_err(|e| format!("not a readable PNG: {e}"))?;
     let (width, height) = (picture.width() as usize, picture.height() as usize);
-    check_size(width, height, "an image texture")?;
+    check_size(width, height, what)?;
+    Ok((picture, width, height))
+}
+
+/// A PNG's pixels, sRGB-decoded (IEC 61966-2-1).
+fn read_png(file: &Path) -> std::result::Result<Picture, String> {
+    let (picture, width, height) = decode_png(file, "an image texture")?;
     let rgb = picture
         .to_rgb32f()
         .pixels()
