@@ -134,8 +134,9 @@ fn margin(cos_o: f32) -> f32 {
 pub fn adapt_to_view(n: Vec3, n_geom: Vec3, wo: Vec3) -> Vec3 {
     let o_z = wo.dot(n_geom);
     let m = margin(o_z);
-    let reflected_z = 2.0 * wo.dot(n) * n.dot(n_geom) - o_z;
-    if reflected_z >= m {
+    // The height above the surface of the mirror direction of wo about n
+    let height = |n: Vec3| 2.0 * wo.dot(n) * n.dot(n_geom) - o_z;
+    if height(n) >= m {
         return n;
     }
     let Some(x) = (n - n_geom * n.dot(n_geom)).try_normalize() else {
@@ -151,7 +152,6 @@ pub fn adapt_to_view(n: Vec3, n_geom: Vec3, wo: Vec3) -> Vec3 {
         let cos = cos2.clamp(0.0, 1.0).sqrt();
         x * (1.0 - cos * cos).max(0.0).sqrt() + n_geom * cos
     };
-    let height = |n: Vec3| 2.0 * wo.dot(n) * n.dot(n_geom) - o_z;
     let cos_n = n.dot(n_geom);
     [(b - root) / (4.0 * a), (b + root) / (4.0 * a)]
         .into_iter()
