@@ -264,12 +264,11 @@ spectrum = { type = "named", name = "D65", scale = 30.0 }
 /// white (the same ray and wavelengths), so the wavelength noise cancels.
 fn seen(material: &impl Fn(&str) -> String, colour: &str, dir: &Path) -> Vec<f64> {
     let pixels = 28;
-    let white = render(&card(&material("1.0"), pixels, Setup::default()), dir);
-    render(&card(&material(colour), pixels, Setup::default()), dir)
-        .iter()
-        .zip(&white)
-        .map(|(c, w)| c.y / w.y)
-        .collect()
+    common::seen_reflectance(
+        &card(&material(colour), pixels, Setup::default()),
+        &card(&material("1.0"), pixels, Setup::default()),
+        dir,
+    )
 }
 
 #[test]

@@ -136,22 +136,7 @@ fn checkerboard_exr(tag: &str) -> std::path::PathBuf {
 /// random numbers depend only on its index), so the wavelength noise of a
 /// single sample cancels.
 fn seen(colour: &str, pixels: u32, dir: &Path) -> Vec<f64> {
-    seen_on(&card(colour, pixels), &card("diffuse = 1.0", pixels), dir)
-}
-
-/// The reflectance each pixel's sample saw in the scene `toml`, against
-/// the same scene `white` with a white colour (NaN off the object).
-fn seen_on(toml: &str, white: &str, dir: &Path) -> Vec<f64> {
-    let render = |toml: &str| {
-        let scene = parse_scene(toml, "card.toml", dir).unwrap();
-        common::render_rgb(&scene)
-    };
-    let white = render(white);
-    render(toml)
-        .iter()
-        .zip(&white)
-        .map(|(c, w)| c.y / w.y)
-        .collect()
+    common::seen_reflectance(&card(colour, pixels), &card("diffuse = 1.0", pixels), dir)
 }
 
 #[test]
@@ -235,7 +220,7 @@ fn a_texture_lies_on_every_shape_with_texture_coordinates() {
     for (name, shape, scale) in shapes {
         let colour =
             format!("diffuse = {{ type = \"image\", path = \"bands.exr\", uv_scale = {scale} }}");
-        let seen: Vec<f64> = seen_on(
+        let seen: Vec<f64> = common::seen_reflectance(
             &ambient_lit(shape, &colour, 48),
             &ambient_lit(shape, "diffuse = 1.0", 48),
             &dir,

@@ -249,6 +249,24 @@ mod tests {
         assert_eq!(t.contains(Vec3::ZERO), None);
     }
 
+    /// A placement that scales unevenly, turns and moves: the shapes' (u, v)
+    /// derivatives must follow it.
+    fn skewed() -> Transform {
+        Transform::from_scale_rotate_translate(
+            Vec3::new(1.0, 1.5, 0.8),
+            Some((Vec3::new(1.0, 2.0, 0.5).normalize(), 30.0)),
+            Vec3::new(0.1, -0.2, 0.0),
+        )
+        .unwrap()
+    }
+
+    /// Texture coordinates of a test triangle's corners, in no special order.
+    const TRIANGLE_UVS: [Vec2; 3] = [
+        Vec2::new(0.2, 0.1),
+        Vec2::new(0.9, 0.3),
+        Vec2::new(0.4, 0.8),
+    ];
+
     /// Moving a hit point along `dpdu` changes `u` and not `v`, by the
     /// definition ∂p/∂u = p(u + δ, v) − p(u, v) over δ: a second ray aimed
     /// a millimetre along `dpdu` from the first hit must find the same `v`
@@ -256,17 +274,7 @@ mod tests {
     /// and a larger `u`.
     #[test]
     fn dpdu_moves_u_and_not_v_on_every_shape() {
-        let xf = Transform::from_scale_rotate_translate(
-            Vec3::new(1.0, 1.5, 0.8),
-            Some((Vec3::new(1.0, 2.0, 0.5).normalize(), 30.0)),
-            Vec3::new(0.1, -0.2, 0.0),
-        )
-        .unwrap();
-        let uvs = [
-            Vec2::new(0.2, 0.1),
-            Vec2::new(0.9, 0.3),
-            Vec2::new(0.4, 0.8),
-        ];
+        let (xf, uvs) = (skewed(), TRIANGLE_UVS);
         let prims: [Primitive; 5] = [
             Sphere::new(Vec3::ZERO, 1.0, &xf).unwrap().into(),
             Cuboid::new(Vec3::splat(-1.0), Vec3::ONE, &xf)
@@ -311,17 +319,7 @@ mod tests {
     /// Every shape but the lens, whose lookups are not filtered.
     #[test]
     fn dpduv_are_the_derivatives_of_p_by_u_and_v() {
-        let xf = Transform::from_scale_rotate_translate(
-            Vec3::new(1.0, 1.5, 0.8),
-            Some((Vec3::new(1.0, 2.0, 0.5).normalize(), 30.0)),
-            Vec3::new(0.1, -0.2, 0.0),
-        )
-        .unwrap();
-        let uvs = [
-            Vec2::new(0.2, 0.1),
-            Vec2::new(0.9, 0.3),
-            Vec2::new(0.4, 0.8),
-        ];
+        let (xf, uvs) = (skewed(), TRIANGLE_UVS);
         let corners = [-Vec3::X - Vec3::Y, Vec3::X - Vec3::Y, Vec3::Y];
         let prims: [Primitive; 5] = [
             Sphere::new(Vec3::ZERO, 1.0, &xf).unwrap().into(),

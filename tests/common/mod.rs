@@ -102,6 +102,24 @@ pub fn furnace_toml(material: &str, size: u32, spp: u32) -> String {
     )
 }
 
+/// The reflectance each pixel saw in the scene `toml` (its files in `dir`):
+/// its linear-sRGB G over the G of the same scene `white` with a white
+/// colour in its place. The two draw the same rays and wavelengths (each
+/// pixel's random numbers depend on its index alone), so the wavelength
+/// noise cancels; NaN where neither scene sees anything.
+pub fn seen_reflectance(toml: &str, white: &str, dir: &Path) -> Vec<f64> {
+    let render = |toml: &str| {
+        let scene = parse_scene(toml, "scene.toml", dir).unwrap_or_else(|e| panic!("{e}"));
+        render_rgb(&scene)
+    };
+    let white = render(white);
+    render(toml)
+        .iter()
+        .zip(&white)
+        .map(|(c, w)| c.y / w.y)
+        .collect()
+}
+
 /// The mean Y of the pixels whose ray meets the unit sphere at the origin
 /// with room to spare (for the furnace scenes with the camera at 4 m on +z).
 pub fn mean_y_on_unit_sphere(scene: &Scene) -> f64 {
