@@ -307,6 +307,8 @@ STUDIO_GREY = dict(path=OUT / "studio-grey-rows8.hdr", scale=0.25,
 
 def scenes(mesh_path: Path) -> list[Scene]:
     sphere = ([0.0, 0.6, 0.0], 0.6)
+    # A diffuse and a rough copper sphere side by side, under a map or the sky
+    pair = [("grey", [-0.65, 0.55, 0.0], 0.55), ("copper-rough", [0.65, 0.55, 0.0], 0.55)]
     return [
         Scene("glass", "path", 16, 16, spheres=[("glass", *sphere)]),
         Scene("copper", "path", 16, 16, spheres=[("copper", *sphere)]),
@@ -332,14 +334,12 @@ def scenes(mesh_path: Path) -> list[Scene]:
               sphere_light=False, background=0.0, envmap=STUDIO),
         Scene(
             "envmap-studio", "path", 16, 16,
-            spheres=[("grey", [-0.65, 0.55, 0.0], 0.55),
-                     ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
+            spheres=pair,
             sphere_light=False, background=0.0, envmap=STUDIO,
         ),
         Scene(
             "envmap-studio-grey", "path", 16, 16,
-            spheres=[("grey", [-0.65, 0.55, 0.0], 0.55),
-                     ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
+            spheres=pair,
             sphere_light=False, background=0.0, envmap=STUDIO_GREY,
         ),
         # An image texture: the colour chart on a diffuse card, alone in a
@@ -351,8 +351,7 @@ def scenes(mesh_path: Path) -> list[Scene]:
         # floor, lit by the sky and its sun
         Scene(
             "sky-model", "path", 16, 16,
-            spheres=[("grey", [-0.65, 0.55, 0.0], 0.55),
-                     ("copper-rough", [0.65, 0.55, 0.0], 0.55)],
+            spheres=pair,
             sphere_light=False, background=0.0, sky=SKY,
         ),
         # Normal and bump maps: the hammered relief on a rough copper card
